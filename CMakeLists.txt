@@ -1,0 +1,62 @@
+# Rayster: ray casting and z-buffer rasterization, side by side.
+# One build: four libraries that follow DESIGN.md's folders, one `rayster` program, the tests.
+cmake_minimum_required(VERSION 3.25)
+project(Rayster VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every dependency comes from Debian 12's packages (scripts/setup.sh installs them).
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(Catch2 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Debian 12's OpenImageIOConfig.cmake puts /usr/include/opencv4 into the imported target's
+# include directories, and CMake refuses a target whose include directory does not exist.
+# OpenImageIO's own headers never need OpenCV, so drop that one entry instead of
+# installing OpenCV.
+foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+  if(dirs)
+    list(FILTER dirs EXCLUDE REGEX "opencv4")
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
+  endif()
+endforeach()
+
+# Warnings on for our code only (an interface target every Rayster target links).
+add_library(rayster_warnings INTERFACE)
+target_compile_options(rayster_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+                                                  -Wno-missing-field-initializers)
+option(RAYSTER_WERROR "Treat warnings as errors" OFF)
+if(RAYSTER_WERROR)
+  target_compile_options(rayster_warnings INTERFACE -Werror)
+endif()
+
+# Sanitizers for the asan preset.
+option(RAYSTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(RAYSTER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(common)
+add_subdirectory(raycast)
+add_subdirectory(raster)
+add_subdirectory(compare)
+add_subdirectory(app)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

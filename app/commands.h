@@ -1,0 +1,15 @@
+// commands.h: the subcommands of `rayster`, one file each (app/cmd_*.cpp, app/bench_*.cpp).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace rayster::app {
+
+void add_info_command(CLI::App& app);
+void add_raycast_command(CLI::App& app);
+void add_raster_command(CLI::App& app);
+// `rayster bench` is the parent; each renderer adds its own benchmark under it.
+void add_bench_raycast_command(CLI::App& bench);
+void add_bench_raster_command(CLI::App& bench);
+
+}  // namespace rayster::app

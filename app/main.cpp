@@ -1,0 +1,50 @@
+// rayster: one program, one subcommand per tool. Run `rayster --help`.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "app/commands.h"
+#include "common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Rayster: which surface is visible at this pixel? Ray casting and z-buffer rasterization,\n"
+      "side by side, on the same scene, camera, shaders and lighting (CSE 557, \"Hardware "
+      "Rendering\").\nWithout a SCENE argument, every command uses the built-in default scene.",
+      "rayster"};
+  app.set_version_flag("--version", std::string("rayster ") + RAYSTER_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  using namespace rayster::app;
+  add_info_command(app);
+  add_raycast_command(app);
+  add_raster_command(app);
+  CLI::App* bench = app.add_subcommand("bench", "Measure a renderer's speed (docs/performance.md)");
+  bench->require_subcommand(1);
+  add_bench_raycast_command(*bench);
+  add_bench_raster_command(*bench);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the usage error
+    return rayster::kExitBadInput;
+  } catch (const rayster::InputError& e) {
+    // Bad input: one message naming file, place and problem; nothing was written.
+    fmt::print(stderr, "rayster: {}\n", e.what());
+    return rayster::kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "rayster: internal error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

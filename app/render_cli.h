@@ -1,0 +1,55 @@
+// render_cli.h: the command-line options every render subcommand shares (raycast, raster, ...):
+//   [SCENE] -o OUT.png [--aov OUT.exr] [--shading flat|gouraud|phong] [--size WxH]
+//   [--threads N] [--cull none|back] [--explain X,Y [--json]]
+// and the shared work around a render: load the scene (or the built-in default), apply
+// --size, check output paths before rendering, write the outputs atomically.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "common/framebuffer.h"
+#include "common/math.h"
+#include "common/render_options.h"
+#include "common/scene.h"
+
+namespace rayster::app {
+
+struct RenderArgs {
+  std::string scene_path;  // "" = built-in default scene
+  std::string output;      // -o: PNG
+  std::string aov;         // --aov: EXR ("" = none)
+  std::string shading = "phong";
+  std::string size;        // "WxH" ("" = the scene's)
+  std::string cull = "none";
+  int threads = 0;
+  std::string explain;     // "X,Y" ("" = no explain)
+  bool json = false;
+  bool quiet = false;
+
+  RenderOptions options;             // parsed from the strings above by prepare()
+  std::optional<ivec2> explain_pixel;
+};
+
+// Adds the shared options to a subcommand. `output_required`: -o must be given unless
+// --explain is (an explain run need not write an image).
+void add_render_options(CLI::App& cmd, RenderArgs& args);
+
+// Parses the option strings (throws InputError for bad values), loads the scene, applies
+// --size, checks the explain pixel against the image and that the outputs can be written.
+Scene prepare(RenderArgs& args);
+
+// Writes the PNG (and the EXR if asked) atomically.
+void write_outputs(const RenderArgs& args, const Framebuffer& fb);
+
+// "WxH" -> (W, H); throws InputError naming `option`.
+ivec2 parse_size(const std::string& text, const std::string& option);
+// "X,Y" -> (X, Y); throws InputError naming `option`.
+ivec2 parse_pixel(const std::string& text, const std::string& option);
+ShadingMode parse_shading(const std::string& text);
+CullMode parse_cull(const std::string& text);
+Interpolation parse_interp(const std::string& text);
+
+}  // namespace rayster::app

@@ -1,0 +1,16 @@
+# common/: everything both renderers share (DESIGN.md, "The one idea the architecture must show").
+file(GLOB RAYSTER_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+
+# The built-in default scene: scenes/default.json compiled into the program.
+file(READ ${PROJECT_SOURCE_DIR}/scenes/default.json RAYSTER_DEFAULT_SCENE_JSON)
+configure_file(default_scene_json.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene_json.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/default.json)
+
+add_library(rayster_common STATIC ${RAYSTER_COMMON_SOURCES}
+            ${CMAKE_CURRENT_BINARY_DIR}/default_scene_json.cpp)
+target_include_directories(rayster_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rayster_common PUBLIC GLM_FORCE_XYZW_ONLY RAYSTER_VERSION="${PROJECT_VERSION}"
+                           RAYSTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(rayster_common
+  PUBLIC glm::glm TBB::tbb OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE tinyobjloader::tinyobjloader rayster_warnings)

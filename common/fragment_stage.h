@@ -1,0 +1,24 @@
+// fragment_stage.h: from "this triangle, at these barycentrics" to a coloured pixel, shared by
+// both renderers: interpolate the varyings, run the fragment shader, write the AOVs.
+#pragma once
+
+#include "common/frame.h"
+#include "common/framebuffer.h"
+#include "common/hit.h"
+#include "common/shader_program.h"
+#include "common/tiles.h"
+
+namespace rayster {
+
+// The fragment shader's inputs at a (non-background) hit.
+FragmentIn fragment_inputs(const Frame& frame, const Hit& hit);
+// The fragment shader's output at a (non-background) hit.
+FragmentOut shade_hit(const Frame& frame, const Hit& hit);
+
+// Shades the pixels of `tile` from their hits and writes every AOV; background pixels keep the
+// framebuffer's clear values.
+void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Framebuffer& fb);
+// The whole image, tiles in parallel. Returns a framebuffer cleared to the scene's background.
+Framebuffer shade_image(const Frame& frame, const HitBuffer& hits);
+
+}  // namespace rayster

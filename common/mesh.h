@@ -1,0 +1,27 @@
+// mesh.h: an indexed triangle mesh in object space, the one geometry type of Rayster.
+//
+// Built-in shapes (shapes.h) and OBJ files (obj_loader.h) both end up here, and both
+// renderers see exactly these triangles.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "common/math.h"
+
+namespace rayster {
+
+struct Mesh {
+  std::vector<vec3> positions;   // object space, one per vertex
+  std::vector<vec3> normals;     // object space, unit length, one per vertex
+  std::vector<vec2> texcoords;   // (s, t), t = 0 at the bottom of the image; one per vertex
+  std::vector<uvec3> triangles;  // vertex indices, counter-clockwise seen from outside
+
+  std::size_t vertex_count() const { return positions.size(); }
+  std::size_t triangle_count() const { return triangles.size(); }
+};
+
+// Area-weighted smooth vertex normals (for OBJ files without normals).
+void compute_smooth_normals(Mesh& mesh);
+
+}  // namespace rayster

@@ -1,0 +1,20 @@
+// phong.h: Phong interpolation, the "Programmable pipeline: Phong-interpolated normals!" slide:
+//
+//   Vertex shader:                          Fragment shader:
+//     attach n_e to vertex as "varying"       L <- determine lighting direction (using v_e^p)
+//     attach v_e to vertex as "varying"       V <- normalize(-v_e^p)
+//     v_i <- project v to image               N <- normalize(n_e^p)
+//                                             color <- shade with L, V, N, k_d, k_s, n_s
+#pragma once
+
+#include "common/shader_program.h"
+
+namespace rayster::phong {
+
+VertexOut vertex_shader(const VertexIn& in, const Uniforms& u);
+TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
+                           const Uniforms& u);
+// N <- normalize(n_e^p) (negated on a back face with two_side), lit at v_e^p, textured.
+FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u);
+
+}  // namespace rayster::phong

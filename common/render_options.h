@@ -1,0 +1,35 @@
+// render_options.h: the choices a render makes that the scene file does not (command-line flags).
+#pragma once
+
+#include <string>
+
+namespace rayster {
+
+// Interpolation modes, named as the seed names them (DESIGN.md, "Interpolation modes").
+enum class ShadingMode {
+  Flat,     // one colour per triangle: face normal, lit once at the centroid
+  Gouraud,  // "Old pipeline": the vertex shader lights each vertex; colours are interpolated
+  Phong,    // "Programmable pipeline": normals are interpolated; the fragment shader lights
+};
+
+// How the rasterizer interpolates varyings across a triangle (the ray caster is always
+// perspective-correct: its barycentrics are found on the triangle itself).
+enum class Interpolation {
+  Perspective,  // weights divided by w, then renormalized: correct
+  Affine,       // weights linear in screen space: the artifact the seed warns about
+};
+
+enum class CullMode { None, Back };  // OpenGL's default is no culling
+
+struct RenderOptions {
+  ShadingMode shading = ShadingMode::Phong;
+  Interpolation interp = Interpolation::Perspective;
+  CullMode cull = CullMode::None;
+  int threads = 0;  // worker threads; 0 = one per core
+};
+
+std::string to_string(ShadingMode m);    // "flat", "gouraud", "phong"
+std::string to_string(Interpolation i);  // "perspective", "affine"
+std::string to_string(CullMode c);       // "none", "back"
+
+}  // namespace rayster

@@ -1,0 +1,24 @@
+// scene_loader.h: JSON scene files (docs/scene-format.md), and the built-in default scene.
+//
+// A scene that is wrong in any way is refused with one InputError naming the file, the place
+// (JSON path, or line and column for a syntax error) and what is wrong; nothing is returned
+// from a half-read scene.
+#pragma once
+
+#include <string>
+
+#include "common/scene.h"
+
+namespace rayster {
+
+// Reads a scene file; relative paths inside it (meshes, textures) are relative to its folder.
+Scene load_scene(const std::string& path);
+// Parses scene text; `path` names it in messages and anchors relative paths.
+Scene parse_scene(const std::string& json_text, const std::string& path);
+// The default scene (scenes/default.json, compiled into the program): a teapot, a sphere and
+// a floor with the seed's material values and a spotlight.
+Scene default_scene();
+// The default scene's JSON text.
+const std::string& default_scene_json();
+
+}  // namespace rayster

@@ -1,0 +1,75 @@
+// shader_program.h: the programmable pipeline's interface (seed: "Programmable pipeline"):
+// a vertex shader that runs once per vertex and writes gl_Position and varyings, and a
+// fragment shader that runs once per covered pixel and reads the interpolated varyings.
+//
+// The three programs (flat.h, gouraud.h, phong.h) are the same objects in both renderers; only
+// the way the varyings reach the fragment shader (ray hit or rasterized triangle) differs.
+#pragma once
+
+#include <span>
+
+#include "common/lighting.h"
+#include "common/material.h"
+#include "common/math.h"
+#include "common/render_options.h"
+#include "common/varyings.h"
+
+namespace rayster {
+
+// What one draw call's state gives the shaders (GLSL's uniforms, or fixed-function state).
+struct Uniforms {
+  mat4 model_view{1.0f};     // object -> eye
+  mat4 projection{1.0f};     // eye -> clip
+  mat3 normal_matrix{1.0f};  // inverse transpose of model_view's upper 3x3 (normals)
+  const Material* material = nullptr;
+  const LightModel* light_model = nullptr;
+  std::span<const EyeLight> lights;
+};
+
+// A vertex's attributes, object space.
+struct VertexIn {
+  vec3 position;
+  vec3 normal;
+  vec2 texcoord;
+};
+
+// What the vertex shader writes: gl_Position (clip space) and the varyings.
+struct VertexOut {
+  vec4 p_clip;
+  Varyings varyings;
+};
+
+// What the whole triangle knows (one value per triangle): which side faces the eye, and for
+// flat shading its one colour and face normal.
+struct TriangleOut {
+  bool front_facing = true;
+  vec4 flat_color{0.0f};   // flat shading: lit once at the centroid, for the visible side
+  vec3 face_normal{0.0f};  // eye space, unit, as used for lighting (flipped for two_side backs)
+};
+
+// What the fragment shader reads.
+struct FragmentIn {
+  Varyings varyings;      // interpolated at the pixel
+  TriangleOut triangle;   // the triangle it came from
+};
+
+// What the fragment shader writes: the colour and the shading normal (the N AOV).
+struct FragmentOut {
+  vec4 color;
+  vec3 n_eye;
+};
+
+// The fixed-function transform every vertex shader starts with: v_e, n_e and gl_Position.
+VertexOut transform_vertex(const VertexIn& in, const Uniforms& u);
+// Facing (DESIGN.md): front when dot((v1 - v0) x (v2 - v0), P_eye) < 0, P_eye = v0 in eye space.
+bool is_front_facing(vec3 p0_eye, vec3 p1_eye, vec3 p2_eye);
+// GL_MODULATE: the lit colour times the texture's colour at uv (unchanged without a texture).
+vec4 modulate_texture(vec4 color, const Material& m, vec2 uv);
+
+// Dispatch to the program for `mode` (flat.h, gouraud.h, phong.h).
+VertexOut run_vertex_shader(ShadingMode mode, const VertexIn& in, const Uniforms& u);
+TriangleOut run_triangle_stage(ShadingMode mode, const VertexOut& a, const VertexOut& b,
+                               const VertexOut& c, const Uniforms& u);
+FragmentOut run_fragment_shader(ShadingMode mode, const FragmentIn& in, const Uniforms& u);
+
+}  // namespace rayster

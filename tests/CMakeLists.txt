@@ -1,0 +1,22 @@
+# tests/: Catch2 unit tests (one executable, every TEST_CASE discovered by ctest) and
+# command-line tests of the `rayster` program (bad input, exit codes).
+include(Catch)
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(rayster_tests ${TEST_SOURCES})
+target_link_libraries(rayster_tests PRIVATE rayster_common rayster_raycast rayster_raster
+                      rayster_compare Catch2::Catch2 rayster_warnings)
+target_compile_definitions(rayster_tests PRIVATE
+  RAYSTER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  RAYSTER_BINARY="$<TARGET_FILE:rayster>")
+add_dependencies(rayster_tests rayster)
+catch_discover_tests(rayster_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Every bad scene in tests/bad_scenes/ is refused by `rayster info` with exit code 2 and a
+# message naming the file; the expected words are in the scene's first line: // expect: ...
+file(GLOB BAD_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes/*.json)
+foreach(scene ${BAD_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME "bad scene ${name} is refused with exit 2"
+           COMMAND ${CMAKE_COMMAND} -DRAYSTER=$<TARGET_FILE:rayster> -DSCENE=${scene}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_scene.cmake)
+endforeach()
