@@ -62,7 +62,7 @@ class Camera {
  private:
   CameraSettings settings_;
   int width_, height_;
-  mat4 view_, projection_, view_projection_, inverse_view_, inverse_projection_;
+  mat4 view_, projection_, view_projection_, inverse_view_;
   vec3 forward_;
 };
 

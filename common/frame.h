@@ -14,6 +14,14 @@
 namespace rayster {
 
 struct Frame {
+  // Builds the camera from scene.image (width, height) and scene.camera, moves the lights into
+  // eye space and runs the vertex stage over every object. The scene must outlive the frame.
+  Frame(const Scene& scene, const RenderOptions& options);
+  // The shaded objects' uniforms point at `lights`: moving keeps that storage, copying would not.
+  Frame(const Frame&) = delete;
+  Frame& operator=(const Frame&) = delete;
+  Frame(Frame&&) = default;
+
   const Scene* scene = nullptr;
   RenderOptions options;
   Camera camera;
@@ -24,8 +32,7 @@ struct Frame {
   int height() const { return camera.height(); }
 };
 
-// Builds the camera from scene.image (width, height) and scene.camera, moves the lights into
-// eye space and runs the vertex stage over every object. The scene must outlive the frame.
+// Frame(scene, options), for call sites that read better with a verb.
 Frame make_frame(const Scene& scene, const RenderOptions& options);
 
 }  // namespace rayster

@@ -1,0 +1,141 @@
+#include "app/render_cli.h"
+
+#include <fmt/core.h>
+
+#include <charconv>
+#include <filesystem>
+
+#include "common/error.h"
+#include "common/image_io.h"
+#include "common/scene_loader.h"
+
+namespace rayster::app {
+
+namespace fs = std::filesystem;
+
+void add_render_options(CLI::App& cmd, RenderArgs& args) {
+  cmd.add_option("scene", args.scene_path, "Scene file (JSON, docs/scene-format.md); default: the built-in scene");
+  cmd.add_option("-o,--output", args.output, "Output image (.png, 8-bit colour)");
+  cmd.add_option("--aov", args.aov, "Also write every AOV (R G B A Z objectID primID N) as float OpenEXR (.exr)");
+  cmd.add_option("--shading", args.shading, "Interpolation mode: flat, gouraud or phong")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
+      ->capture_default_str();
+  cmd.add_option("--size", args.size, "Image size WxH, overriding the scene's (e.g. 320x240)");
+  cmd.add_option("--threads", args.threads, "Worker threads (0: one per core)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd.add_option("--cull", args.cull, "Back-face culling: none (OpenGL's default) or back")
+      ->check(CLI::IsMember({"none", "back"}))
+      ->capture_default_str();
+  cmd.add_option("--explain", args.explain,
+                 "Explain pixel X,Y (image coordinates: column, row from the top) step by step");
+  cmd.add_flag("--json", args.json, "With --explain: print the explanation as JSON");
+  cmd.add_flag("-q,--quiet", args.quiet, "Print nothing but errors");
+}
+
+namespace {
+
+int parse_int(const std::string& text, const std::string& option, const std::string& what) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end)
+    throw InputError("", option, fmt::format("expected {}, got \"{}\"", what, text));
+  return value;
+}
+
+// Both -o and --aov: the right extension, a writable place, not one of the inputs.
+void check_output(const std::string& path, const std::string& option, const std::string& extension,
+                  const std::string& scene_path) {
+  if (fs::path(path).extension() != extension)
+    throw InputError(path, option, fmt::format("expected a {} file name", extension));
+  check_output_path(path);
+  std::error_code ec;
+  if (!scene_path.empty() && fs::exists(path, ec) && fs::equivalent(path, scene_path, ec))
+    throw InputError(path, option, "refusing to overwrite the scene file");
+}
+
+}  // namespace
+
+ivec2 parse_size(const std::string& text, const std::string& option) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw InputError("", option, fmt::format("expected WxH, got \"{}\"", text));
+  const ivec2 size{parse_int(text.substr(0, x), option, "WxH with whole numbers"),
+                   parse_int(text.substr(x + 1), option, "WxH with whole numbers")};
+  if (size.x <= 0 || size.y <= 0)
+    throw InputError("", option, fmt::format("width and height must be positive, got {}", text));
+  if (size.x > kMaxImageSide || size.y > kMaxImageSide ||
+      (long long)size.x * size.y > kMaxImagePixels)
+    throw InputError("", option, fmt::format("{} is larger than the limit ({} per side, {} pixels)",
+                                             text, kMaxImageSide, kMaxImagePixels));
+  return size;
+}
+
+ivec2 parse_pixel(const std::string& text, const std::string& option) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos)
+    throw InputError("", option, fmt::format("expected X,Y, got \"{}\"", text));
+  return {parse_int(text.substr(0, comma), option, "X,Y with whole numbers"),
+          parse_int(text.substr(comma + 1), option, "X,Y with whole numbers")};
+}
+
+ShadingMode parse_shading(const std::string& text) {
+  if (text == "flat") return ShadingMode::Flat;
+  if (text == "gouraud") return ShadingMode::Gouraud;
+  if (text == "phong") return ShadingMode::Phong;
+  throw InputError("", "--shading", fmt::format("expected flat, gouraud or phong, got \"{}\"", text));
+}
+
+CullMode parse_cull(const std::string& text) {
+  if (text == "none") return CullMode::None;
+  if (text == "back") return CullMode::Back;
+  throw InputError("", "--cull", fmt::format("expected none or back, got \"{}\"", text));
+}
+
+Interpolation parse_interp(const std::string& text) {
+  if (text == "perspective") return Interpolation::Perspective;
+  if (text == "affine") return Interpolation::Affine;
+  throw InputError("", "--interp", fmt::format("expected perspective or affine, got \"{}\"", text));
+}
+
+Scene prepare(RenderArgs& args) {
+  args.options.shading = parse_shading(args.shading);
+  args.options.cull = parse_cull(args.cull);
+  args.options.threads = args.threads;
+  std::optional<ivec2> size;
+  if (!args.size.empty()) size = parse_size(args.size, "--size");
+  if (!args.explain.empty()) args.explain_pixel = parse_pixel(args.explain, "--explain");
+  if (args.json && !args.explain_pixel) throw InputError("", "--json", "goes with --explain X,Y");
+  if (args.output.empty() && !args.explain_pixel)
+    throw InputError("", "-o", "an output image is required (-o OUT.png), unless --explain X,Y is given");
+
+  // Check every output before the (possibly long) render, so a bad path fails at once.
+  if (!args.output.empty()) check_output(args.output, "-o", ".png", args.scene_path);
+  if (!args.aov.empty()) check_output(args.aov, "--aov", ".exr", args.scene_path);
+
+  Scene scene = args.scene_path.empty() ? default_scene() : load_scene(args.scene_path);
+  if (size) {
+    scene.image.width = size->x;
+    scene.image.height = size->y;
+  }
+  if (args.explain_pixel) {
+    const ivec2 p = *args.explain_pixel;
+    if (p.x < 0 || p.y < 0 || p.x >= scene.image.width || p.y >= scene.image.height)
+      throw InputError("", "--explain",
+                       fmt::format("pixel {},{} is outside the {}x{} image (x in [0, {}], y in [0, {}])",
+                                   p.x, p.y, scene.image.width, scene.image.height,
+                                   scene.image.width - 1, scene.image.height - 1));
+  }
+  return scene;
+}
+
+void write_outputs(const RenderArgs& args, const Framebuffer& fb) {
+  if (!args.output.empty()) write_png(fb, args.output);
+  if (!args.aov.empty()) write_exr(fb, args.aov);
+  if (!args.quiet) {
+    if (!args.output.empty()) fmt::print("wrote {}\n", args.output);
+    if (!args.aov.empty()) fmt::print("wrote {}\n", args.aov);
+  }
+}
+
+}  // namespace rayster::app

@@ -1,0 +1,18 @@
+#include "common/framebuffer.h"
+
+#include <limits>
+
+#include "common/hit.h"
+
+namespace rayster {
+
+Framebuffer::Framebuffer(int w, int h, vec3 background)
+    : width(w),
+      height(h),
+      color(pixel_count(), vec4(background, 0.0f)),
+      z(pixel_count(), std::numeric_limits<float>::infinity()),
+      object_id(pixel_count(), kBackground),
+      prim_id(pixel_count(), kBackground),
+      normal(pixel_count(), vec3(0.0f)) {}
+
+}  // namespace rayster

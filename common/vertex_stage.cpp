@@ -1,0 +1,51 @@
+#include "common/vertex_stage.h"
+
+#include "common/tiles.h"
+
+namespace rayster {
+
+// Seed, "3D Geometry Pipeline": before being turned into pixels, a piece of geometry goes
+// through a number of transformations. The vertex shader does object -> eye -> clip; the
+// world-space copy is what the ray caster intersects (barycentrics are the same in every
+// affine space, so a hit found in world space addresses the same varyings).
+ShadedObject run_vertex_stage(const Object& object, const Material& material,
+                              const Uniforms& uniforms, ShadingMode mode) {
+  const Mesh& mesh = object.mesh;
+  const std::size_t n = mesh.vertex_count();
+  ShadedObject out;
+  out.object = &object;
+  out.material = &material;
+  out.uniforms = uniforms;
+  out.p_clip.resize(n);
+  out.varyings.resize(n);
+  out.p_world.resize(n + 1, vec3(0.0f));  // + 1: Embree's padding (vertex_stage.h)
+  out.triangles.resize(mesh.triangle_count());
+
+  constexpr std::size_t kChunk = 4096;  // vertices per task
+  parallel_for_index((n + kChunk - 1) / kChunk, 0, [&](std::size_t chunk) {
+    const std::size_t end = std::min(n, (chunk + 1) * kChunk);
+    for (std::size_t i = chunk * kChunk; i < end; ++i) {
+      VertexIn in{mesh.positions[i], mesh.normals[i], mesh.texcoords[i]};
+      VertexOut v = run_vertex_shader(mode, in, uniforms);
+      out.p_clip[i] = v.p_clip;
+      out.varyings[i] = v.varyings;
+      out.p_world[i] = vec3(object.model * vec4(mesh.positions[i], 1.0f));
+    }
+  });
+
+  // Per triangle: facing (and for flat shading the one colour), from the shaded vertices.
+  const std::size_t t = mesh.triangle_count();
+  parallel_for_index((t + kChunk - 1) / kChunk, 0, [&](std::size_t chunk) {
+    const std::size_t end = std::min(t, (chunk + 1) * kChunk);
+    for (std::size_t i = chunk * kChunk; i < end; ++i) {
+      const uvec3& tri = mesh.triangles[i];
+      VertexOut a{out.p_clip[tri[0]], out.varyings[tri[0]]};
+      VertexOut b{out.p_clip[tri[1]], out.varyings[tri[1]]};
+      VertexOut c{out.p_clip[tri[2]], out.varyings[tri[2]]};
+      out.triangles[i] = run_triangle_stage(mode, a, b, c, uniforms);
+    }
+  });
+  return out;
+}
+
+}  // namespace rayster

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Rayster's two entry points on a fresh Debian 12 machine (README.md):
+#
+#   scripts/bootstrap.sh run    install what is missing, build, run the main job on the
+#                               built-in default scene
+#   scripts/bootstrap.sh test   install what is missing, build, run every test (ctest)
+#
+# Only Debian packages are fetched (apt-get, skipped when everything is present); the build
+# itself downloads nothing. Set RAYSTER_PRESET=debug|asan to build another preset.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+mode="${1:-}"
+preset="${RAYSTER_PRESET:-release}"
+
+packages=(
+  cmake ninja-build g++ pkg-config
+  libembree-dev libtbb-dev libglm-dev libopenimageio-dev catch2
+  nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libfmt-dev
+  fonts-dejavu-core
+)
+
+install_missing_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "== installing Debian packages: ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  echo "== configuring and building (preset $preset)"
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset" -j "$(nproc)"
+}
+
+case "$mode" in
+  run)
+    install_missing_packages
+    build
+    bin="build/$preset/rayster"
+    out="rayster-out"
+    mkdir -p "$out"
+    echo "== the built-in default scene"
+    "$bin" info
+    echo "== ray casting it (rayster raycast) and rasterizing it (rayster raster)"
+    "$bin" raycast -o "$out/raycast.png" --aov "$out/raycast.exr"
+    "$bin" raster -o "$out/raster.png" --aov "$out/raster.exr"
+    ;;
+  test)
+    install_missing_packages
+    build
+    echo "== running every test"
+    ctest --preset "$preset"
+    ;;
+  *)
+    echo "usage: scripts/bootstrap.sh run|test" >&2
+    exit 2
+    ;;
+esac
