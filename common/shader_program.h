@@ -65,6 +65,9 @@ VertexOut transform_vertex(const VertexIn& in, const Uniforms& u);
 bool is_front_facing(vec3 p0_eye, vec3 p1_eye, vec3 p2_eye);
 // GL_MODULATE: the lit colour times the texture's colour at uv (unchanged without a texture).
 vec4 modulate_texture(vec4 color, const Material& m, vec2 uv);
+// normalize(n), or 0 for a zero vector (a degenerate triangle, a zero mesh normal, opposite
+// normals blended to nothing): such a point is lit by emission and ambient only, never NaN.
+vec3 normalize_or_zero(vec3 n);
 
 // Dispatch to the program for `mode` (flat.h, gouraud.h, phong.h).
 VertexOut run_vertex_shader(ShadingMode mode, const VertexIn& in, const Uniforms& u);

@@ -1,0 +1,39 @@
+// phong.cpp: Phong interpolation, the seed's "Programmable pipeline: Phong-interpolated
+// normals!" slide (see phong.h): the vertex shader only transforms, the fragment shader lights.
+#include "common/phong.h"
+
+namespace rayster::phong {
+
+// Vertex shader:
+//   attach n_e to vertex as "varying"; attach v_e to vertex as "varying"
+//   v_i <- project v to image
+VertexOut vertex_shader(const VertexIn& in, const Uniforms& u) {
+  return transform_vertex(in, u);
+}
+
+// Facing only: a two_side back face flips N in the fragment shader.
+TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
+                           const Uniforms& /*u*/) {
+  TriangleOut out;
+  out.front_facing = is_front_facing(a.varyings.p_eye, b.varyings.p_eye, c.varyings.p_eye);
+  return out;
+}
+
+// Fragment shader:
+//   N <- normalize(n_e^p)         (blended unit normals are shorter than 1: renormalize)
+//   L <- lighting direction, using v_e^p
+//   V <- normalize(-v_e^p)        (with local_viewer; OpenGL's default viewer is at infinity,
+//                                  V = (0, 0, 1): the light model decides, as in Gouraud)
+//   color <- shade with L, V, N, k_d, k_s, n_s; then GL_MODULATE by the texture
+FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u) {
+  vec3 N = normalize_or_zero(in.varyings.n_eye);
+  if (!in.triangle.front_facing && u.light_model->two_side) N = -N;
+  const vec3 v_e = in.varyings.p_eye;
+  FragmentOut out;
+  out.color = modulate_texture(shade_opengl(*u.material, *u.light_model, u.lights, v_e, N),
+                               *u.material, in.varyings.uv);
+  out.n_eye = N;
+  return out;
+}
+
+}  // namespace rayster::phong
