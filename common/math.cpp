@@ -4,11 +4,12 @@
 
 namespace rayster {
 
-// %.9g: enough digits to give back the same float, short for round numbers.
-std::string to_string(vec2 v) { return fmt::format("({:.9g}, {:.9g})", v.x, v.y); }
-std::string to_string(vec3 v) { return fmt::format("({:.9g}, {:.9g}, {:.9g})", v.x, v.y, v.z); }
+// fmt's plain {} prints the shortest text that reads back as the same float (0.05, not
+// 0.0500000007).
+std::string to_string(vec2 v) { return fmt::format("({}, {})", v.x, v.y); }
+std::string to_string(vec3 v) { return fmt::format("({}, {}, {})", v.x, v.y, v.z); }
 std::string to_string(vec4 v) {
-  return fmt::format("({:.9g}, {:.9g}, {:.9g}, {:.9g})", v.x, v.y, v.z, v.w);
+  return fmt::format("({}, {}, {}, {})", v.x, v.y, v.z, v.w);
 }
 
 std::string to_string(const mat4& m, const std::string& indent) {

@@ -11,6 +11,11 @@
 
 namespace rayster {
 
+// Largest tessellation counts a scene may ask for (slices, stacks, rings, sides, divisions;
+// the teapot's subdivisions), so that a typo cannot ask for billions of triangles.
+inline constexpr int kMaxShapeSegments = 1024;
+inline constexpr int kMaxTeapotSubdivisions = 64;
+
 // Reads a scene file; relative paths inside it (meshes, textures) are relative to its folder.
 Scene load_scene(const std::string& path);
 // Parses scene text; `path` names it in messages and anchors relative paths.
