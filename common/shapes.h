@@ -46,7 +46,7 @@ struct TorusShape {  // around the y axis, centred at the origin
   int sides = 16;  // around the tube, >= 3
 };
 struct TeapotShape {  // Newell's Utah teapot from its 32 published Bezier patches
-  float size = 1.0f;      // scale, as glutSolidTeapot(size)
+  float size = 1.0f;      // total height, base (y = 0) to the top of the lid knob
   int subdivisions = 8;   // quads per patch edge, >= 1
 };
 
@@ -61,7 +61,7 @@ std::string shape_type_name(const ShapeSpec& shape);
 // One line: type and parameters, e.g. "sphere radius=1 slices=32 stacks=16".
 std::string to_string(const ShapeSpec& shape);
 
-// Whether the shape is a closed surface (all but the plane and the teapot).
+// Whether the shape is a closed surface (not the plane, the teapot, an uncapped cylinder or cone).
 bool is_closed(const ShapeSpec& shape);
 
 }  // namespace rayster
