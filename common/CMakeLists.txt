@@ -14,3 +14,6 @@ target_compile_definitions(rayster_common PUBLIC GLM_FORCE_XYZW_ONLY RAYSTER_VER
 target_link_libraries(rayster_common
   PUBLIC glm::glm TBB::tbb OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE tinyobjloader::tinyobjloader rayster_warnings)
+# The shading math never reads errno or traps on floating-point exceptions; telling the compiler
+# lets it inline and vectorize sqrt and friends (same results, measured in docs/performance.md).
+target_compile_options(rayster_common PRIVATE -fno-math-errno -fno-trapping-math)

@@ -21,7 +21,7 @@ Frame::Frame(const Scene& s, const RenderOptions& o)
     u.material = &material;
     u.light_model = &s.light_model;
     u.lights = lights;  // a span over this frame's vector (frame.h: move-only)
-    objects.push_back(run_vertex_stage(object, material, u, o.shading));
+    objects.push_back(run_vertex_stage(object, material, u, o.shading, o.threads));
   }
 }
 

@@ -21,11 +21,19 @@ enum class Interpolation {
 
 enum class CullMode { None, Back };  // OpenGL's default is no culling
 
+// Deliberate mistakes, for teaching and for proving that the compare gate can fail
+// (docs/compare.md, "mutation catalogue"). All off in a normal render.
+struct Mutations {
+  bool pixel_corner_rays = false;  // ray caster: rays through pixel corners (x, y), not centres
+  bool no_near_clip = false;       // ray caster: rays start at the eye (tnear = 0), not at near
+};
+
 struct RenderOptions {
   ShadingMode shading = ShadingMode::Phong;
   Interpolation interp = Interpolation::Perspective;
   CullMode cull = CullMode::None;
   int threads = 0;  // worker threads; 0 = one per core
+  Mutations mutations;
 };
 
 std::string to_string(ShadingMode m);    // "flat", "gouraud", "phong"

@@ -9,7 +9,7 @@ namespace rayster {
 // world-space copy is what the ray caster intersects (barycentrics are the same in every
 // affine space, so a hit found in world space addresses the same varyings).
 ShadedObject run_vertex_stage(const Object& object, const Material& material,
-                              const Uniforms& uniforms, ShadingMode mode) {
+                              const Uniforms& uniforms, ShadingMode mode, int threads) {
   const Mesh& mesh = object.mesh;
   const std::size_t n = mesh.vertex_count();
   ShadedObject out;
@@ -22,7 +22,7 @@ ShadedObject run_vertex_stage(const Object& object, const Material& material,
   out.triangles.resize(mesh.triangle_count());
 
   constexpr std::size_t kChunk = 4096;  // vertices per task
-  parallel_for_index((n + kChunk - 1) / kChunk, 0, [&](std::size_t chunk) {
+  parallel_for_index((n + kChunk - 1) / kChunk, threads, [&](std::size_t chunk) {
     const std::size_t end = std::min(n, (chunk + 1) * kChunk);
     for (std::size_t i = chunk * kChunk; i < end; ++i) {
       VertexIn in{mesh.positions[i], mesh.normals[i], mesh.texcoords[i]};
@@ -35,7 +35,7 @@ ShadedObject run_vertex_stage(const Object& object, const Material& material,
 
   // Per triangle: facing (and for flat shading the one colour), from the shaded vertices.
   const std::size_t t = mesh.triangle_count();
-  parallel_for_index((t + kChunk - 1) / kChunk, 0, [&](std::size_t chunk) {
+  parallel_for_index((t + kChunk - 1) / kChunk, threads, [&](std::size_t chunk) {
     const std::size_t end = std::min(t, (chunk + 1) * kChunk);
     for (std::size_t i = chunk * kChunk; i < end; ++i) {
       const uvec3& tri = mesh.triangles[i];

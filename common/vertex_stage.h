@@ -29,8 +29,9 @@ struct ShadedObject {
 };
 
 // Runs the vertex shader over the object's vertices and the triangle stage over its triangles
-// (in parallel with TBB; the result does not depend on the thread count).
+// (in parallel with `threads` TBB workers, 0 = one per core; the result does not depend on
+// the thread count).
 ShadedObject run_vertex_stage(const Object& object, const Material& material,
-                              const Uniforms& uniforms, ShadingMode mode);
+                              const Uniforms& uniforms, ShadingMode mode, int threads = 0);
 
 }  // namespace rayster

@@ -1,0 +1,297 @@
+// bench_raycast.cpp: `rayster bench raycast [SCENE] [--json] [--repeats N]`.
+//
+// At 1280x720, for 1 and 2 threads, over `repeats` runs (min and median):
+//   build    the Embree BVH build (rtcCommitScene), measured on its own
+//   vertex   the shared vertex stage (make_frame), on its own
+//   render   the full ray-cast render: rays, rtcIntersect16, the shared Phong fragment stage,
+//            every AOV into a Framebuffer; no file writes, no BVH build
+//   bare     a bare Embree loop over the same scene and rays: the same tiles and 4x4
+//            rtcIntersect16 packets, rays from a precomputed pinhole basis, nothing stored
+//   ratio    bare time / render time (render throughput as a fraction of Embree's)
+// SCENE is a benchmark scene name (app/bench_scenes.h) or a scene file (rendered at
+// 1280x720); without it: default, mesh-1k, mesh-100k, mesh-1m.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/bench_scenes.h"
+#include "app/commands.h"
+#include "common/error.h"
+#include "common/frame.h"
+#include "common/scene_loader.h"
+#include "common/tiles.h"
+#include "raycast/embree_scene.h"
+#include "raycast/raycaster.h"
+
+namespace rayster::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct BenchArgs {
+  std::string scene;
+  bool json = false;
+  int repeats = 5;
+};
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+struct Stats {
+  double min = 0.0, median = 0.0;  // seconds
+};
+
+Stats stats(std::vector<double> samples) {
+  std::sort(samples.begin(), samples.end());
+  const std::size_t n = samples.size();
+  const double median = n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+  return {samples.front(), median};
+}
+
+// The same rays as Camera::pixel_ray, from a pinhole basis: the direction is affine in the
+// image point (its component along the view axis is 1), so d(x, y) = d0 + x dx + y dy.
+struct PinholeBasis {
+  vec3 origin, d0, dx, dy;
+  float tnear, tfar;
+};
+
+PinholeBasis pinhole_basis(const Camera& camera) {
+  const float w = float(camera.width()), h = float(camera.height());
+  const Ray r00 = camera.ray(vec2(0.0f, 0.0f));
+  const Ray r10 = camera.ray(vec2(w, 0.0f));
+  const Ray r01 = camera.ray(vec2(0.0f, h));
+  return {r00.origin,
+          r00.direction,
+          (r10.direction - r00.direction) / w,
+          (r01.direction - r00.direction) / h,
+          r00.tnear,
+          r00.tfar};
+}
+
+// Largest difference between the basis's directions and Camera::pixel_ray's, over a grid.
+float basis_error(const PinholeBasis& b, const Camera& camera) {
+  float worst = 0.0f;
+  for (int y = 0; y < camera.height(); y += 37) {
+    for (int x = 0; x < camera.width(); x += 41) {
+      const vec3 d = b.d0 + (float(x) + 0.5f) * b.dx + (float(y) + 0.5f) * b.dy;
+      const vec3 e = camera.pixel_ray(x, y).direction;
+      worst = std::max(worst, glm::length(d - e) / glm::length(e));
+    }
+  }
+  return worst;
+}
+
+// The bare loop: trace every pixel, store nothing.
+void bare_trace(const raycast::EmbreeScene& scene, const PinholeBasis& b,
+                const std::vector<Tile>& tiles, int threads) {
+  parallel_for_tiles(tiles, threads, [&](const Tile& tile) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RTCRayHit16 packet;
+    alignas(64) int valid[16];
+    for (int y0 = tile.y0; y0 < tile.y1; y0 += 4) {
+      for (int x0 = tile.x0; x0 < tile.x1; x0 += 4) {
+        for (int i = 0; i < 16; ++i) {
+          const int x = x0 + i % 4, y = y0 + i / 4;
+          valid[i] = x < tile.x1 && y < tile.y1 ? -1 : 0;
+          const vec3 d = b.d0 + (float(x) + 0.5f) * b.dx + (float(y) + 0.5f) * b.dy;
+          packet.ray.org_x[i] = b.origin.x;
+          packet.ray.org_y[i] = b.origin.y;
+          packet.ray.org_z[i] = b.origin.z;
+          packet.ray.dir_x[i] = d.x;
+          packet.ray.dir_y[i] = d.y;
+          packet.ray.dir_z[i] = d.z;
+          packet.ray.tnear[i] = b.tnear;
+          packet.ray.tfar[i] = b.tfar;
+          packet.ray.time[i] = 0.0f;
+          packet.ray.mask[i] = ~0u;
+          packet.ray.id[i] = unsigned(i);
+          packet.ray.flags[i] = 0;
+          packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+          packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, scene.handle(), &context, &packet);
+      }
+    }
+  });
+}
+
+struct ThreadResult {
+  int threads = 0;
+  Stats vertex, build, render, bare;
+};
+
+struct SceneResult {
+  std::string name;
+  std::size_t triangles = 0;
+  int width = 0, height = 0;
+  float basis_error = 0.0f;
+  std::vector<ThreadResult> results;
+};
+
+SceneResult bench_one(const std::string& name, const BenchArgs& args) {
+  Scene scene;
+  const auto names = bench_scene_names();
+  const bool known = std::find(names.begin(), names.end(), name) != names.end();
+  std::error_code ec;
+  if (known || !std::filesystem::exists(name, ec)) {
+    scene = bench_scene(name);  // an unknown name is refused with the list of known ones
+  } else {
+    scene = load_scene(name);
+    scene.image.width = 1280;
+    scene.image.height = 720;
+  }
+  SceneResult out;
+  out.name = name;
+  out.triangles = scene.triangle_count();
+  out.width = scene.image.width;
+  out.height = scene.image.height;
+  const std::vector<Tile> tiles = make_tiles(scene.image.width, scene.image.height);
+
+  for (int threads : {1, 2}) {
+    RenderOptions options;
+    options.shading = ShadingMode::Phong;
+    options.threads = threads;
+    std::vector<double> vertex, build, render, bare;
+    // The frame (vertex stage) is measured on its own, then kept for the renders.
+    std::unique_ptr<Frame> frame;
+    for (int r = 0; r < args.repeats; ++r) {
+      const auto start = Clock::now();
+      auto f = std::make_unique<Frame>(make_frame(scene, options));
+      vertex.push_back(seconds_since(start));
+      frame = std::move(f);
+    }
+    std::unique_ptr<raycast::EmbreeScene> embree;
+    for (int r = 0; r < args.repeats; ++r) {
+      embree.reset();
+      embree = std::make_unique<raycast::EmbreeScene>(*frame,
+                                                      raycast::render_scene_options(*frame, false));
+      build.push_back(embree->build_seconds());
+    }
+    const PinholeBasis basis = pinhole_basis(frame->camera);
+    out.basis_error = std::max(out.basis_error, basis_error(basis, frame->camera));
+    raycast::RaycastOptions ropt;
+    ropt.progress = false;
+
+    // One warm-up of each, then render and bare alternately (so drift hits both alike).
+    (void)raycast::render(*embree, ropt);
+    bare_trace(*embree, basis, tiles, threads);
+    for (int r = 0; r < args.repeats; ++r) {
+      auto start = Clock::now();
+      const Framebuffer fb = raycast::render(*embree, ropt);
+      render.push_back(seconds_since(start));
+      start = Clock::now();
+      bare_trace(*embree, basis, tiles, threads);
+      bare.push_back(seconds_since(start));
+    }
+    out.results.push_back({threads, stats(vertex), stats(build), stats(render), stats(bare)});
+  }
+  return out;
+}
+
+double mrays(const SceneResult& s, double seconds) {
+  return double(s.width) * s.height / seconds * 1e-6;
+}
+
+void print_text(const SceneResult& s, const BenchArgs& args) {
+  fmt::print("{}: {} triangles, {}x{} = {} rays, Phong, {} repeats (min / median)\n", s.name,
+             s.triangles, s.width, s.height, s.width * s.height, args.repeats);
+  fmt::print("  {:>7}  {:>17}  {:>17}  {:>17}  {:>15}  {:>17}  {:>15}  {:>11}\n", "threads",
+             "vertex stage ms", "BVH build ms", "render ms", "render Mrays/s", "bare trace ms",
+             "bare Mrays/s", "ratio");
+  for (const ThreadResult& r : s.results) {
+    fmt::print(
+        "  {:>7}  {:>8.2f}/{:<8.2f}  {:>8.2f}/{:<8.2f}  {:>8.2f}/{:<8.2f}  {:>7.1f}/{:<7.1f}  "
+        "{:>8.2f}/{:<8.2f}  {:>7.1f}/{:<7.1f}  {:>5.2f}/{:<5.2f}\n",
+        r.threads, r.vertex.min * 1e3, r.vertex.median * 1e3, r.build.min * 1e3,
+        r.build.median * 1e3, r.render.min * 1e3, r.render.median * 1e3, mrays(s, r.render.min),
+        mrays(s, r.render.median), r.bare.min * 1e3, r.bare.median * 1e3, mrays(s, r.bare.min),
+        mrays(s, r.bare.median), r.bare.min / r.render.min, r.bare.median / r.render.median);
+  }
+}
+
+nlohmann::json to_json(const SceneResult& s) {
+  using nlohmann::json;
+  auto ms = [](const Stats& st) {
+    return json{{"min", st.min * 1e3}, {"median", st.median * 1e3}};
+  };
+  json results = json::array();
+  for (const ThreadResult& r : s.results) {
+    results.push_back(
+        {{"threads", r.threads},
+         {"vertex_stage_ms", ms(r.vertex)},
+         {"bvh_build_ms", ms(r.build)},
+         {"render_ms", ms(r.render)},
+         {"render_mrays_per_s",
+          {{"best", mrays(s, r.render.min)}, {"median", mrays(s, r.render.median)}}},
+         {"bare_trace_ms", ms(r.bare)},
+         {"bare_mrays_per_s",
+          {{"best", mrays(s, r.bare.min)}, {"median", mrays(s, r.bare.median)}}},
+         {"ratio",
+          {{"min", r.bare.min / r.render.min}, {"median", r.bare.median / r.render.median}}}});
+  }
+  return {{"scene", s.name},
+          {"triangles", s.triangles},
+          {"width", s.width},
+          {"height", s.height},
+          {"rays", s.width * s.height},
+          {"bare_ray_direction_error", s.basis_error},
+          {"results", results}};
+}
+
+void run_bench(const BenchArgs& args) {
+  if (args.repeats < 1) throw InputError("", "--repeats", "must be at least 1");
+  std::vector<std::string> scenes;
+  if (args.scene.empty()) {
+    scenes = {"default", "mesh-1k", "mesh-100k", "mesh-1m"};
+  } else {
+    scenes = {args.scene};
+  }
+  nlohmann::json all = nlohmann::json::array();
+  for (const std::string& name : scenes) {
+    const SceneResult s = bench_one(name, args);
+    if (args.json) {
+      all.push_back(to_json(s));
+    } else {
+      print_text(s, args);
+      std::fflush(stdout);
+    }
+  }
+  if (args.json) {
+    fmt::print("{}\n", nlohmann::json{{"benchmark", "raycast"},
+                                      {"embree", RTC_VERSION_STRING},
+                                      {"repeats", args.repeats},
+                                      {"scenes", all}}
+                           .dump(2));
+  } else {
+    fmt::print("ratio = bare trace time / render time (1 = shading and AOVs cost nothing)\n");
+  }
+}
+
+}  // namespace
+
+void add_bench_raycast_command(CLI::App& bench) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = bench.add_subcommand(
+      "raycast",
+      "Ray caster throughput at 1280x720 beside a bare Embree loop (docs/performance.md)");
+  cmd->add_option("SCENE", args->scene,
+                  "A benchmark scene (default, mesh-1k, mesh-100k, mesh-1m, fill-1, fill-8, "
+                  "tiny-1m) or a scene file; without it: default, mesh-1k, mesh-100k, mesh-1m");
+  cmd->add_flag("--json", args->json, "One JSON document on stdout");
+  cmd->add_option("--repeats", args->repeats, "Runs per measurement (min and median are shown)")
+      ->capture_default_str();
+  cmd->callback([args] { run_bench(*args); });
+}
+
+}  // namespace rayster::app

@@ -1,0 +1,52 @@
+// raycaster.h: the ray caster, the seed's ray casting slide as code:
+//
+//   For each pixel center P_ij
+//     - Send ray from eye point (COP), C, through P_ij into scene.
+//     - Intersect ray with each object.
+//     - Select nearest intersection.
+//
+// The rays come from the shared camera (Camera::pixel_ray: through the pixel centre, t = eye
+// depth, [tnear, tfar] = [near, far]); Embree finds the nearest hit; the hit becomes a common
+// Hit (objectID, primID, barycentrics, eye depth) and the shared fragment stage shades it.
+// This file is the only place the ray caster differs from the rasterizer.
+#pragma once
+
+#include "common/frame.h"
+#include "common/framebuffer.h"
+#include "common/hit.h"
+#include "common/tiles.h"
+#include "raycast/embree_scene.h"
+
+namespace rayster::raycast {
+
+struct RaycastOptions {
+  bool robust = false;   // --robust: RTC_SCENE_FLAG_ROBUST
+  bool progress = true;  // a progress line on a terminal for renders over a second
+};
+
+// Pixels per Embree packet: 4x4 pixels traced together by rtcIntersect16.
+inline constexpr int kPacketSide = 4;
+
+// The ray the render casts for pixel (x, y): Camera::pixel_ray (through the pixel centre,
+// t = eye depth, [tnear, tfar] = [near, far]), unless one of the deliberate mistakes of
+// frame.options.mutations (docs/compare.md) is switched on.
+Ray cast_ray(const Frame& frame, int x, int y);
+
+// Finds the visible surface at every pixel of `tile` and writes it into `hits` (an image-sized
+// buffer): 4x4 packets through rtcIntersect16. A pixel's hit depends only on its packet, never
+// on the thread that traced it.
+void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits);
+
+// The visibility buffer of the whole image, tiles in parallel (frame.options.threads).
+HitBuffer raycast(const EmbreeScene& scene);
+// Builds the Embree scene for `frame` and traces it.
+HitBuffer raycast(const Frame& frame, const RaycastOptions& options);
+
+// The full render: every tile traced, then shaded by the shared fragment stage straight away
+// (while its hits are in cache). `hits` receives the visibility buffer when not null.
+Framebuffer render(const EmbreeScene& scene, const RaycastOptions& options,
+                   HitBuffer* hits = nullptr);
+// Builds the Embree scene for `frame` and renders it.
+Framebuffer render(const Frame& frame, const RaycastOptions& options);
+
+}  // namespace rayster::raycast

@@ -1,0 +1,196 @@
+// `rayster raycast` as a student runs it: outputs appear, --explain --json is one JSON
+// document, --threads does not change the image, and bad input gets one message, exit code 2
+// and no files.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "common/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh, empty folder for one test, removed afterwards.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() /
+           ("rayster-raycast-test-" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Run {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs `rayster ARGS` with stdout and stderr captured to files in `dir`.
+Run run_rayster(const TempDir& dir, const std::string& args) {
+  const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string command =
+      std::string("\"") + RAYSTER_BINARY + "\" " + args + " >\"" + out + "\" 2>\"" + err + "\"";
+  const int status = std::system(command.c_str());
+  Run run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = read_text(out);
+  run.err = read_text(err);
+  fs::remove(out);
+  fs::remove(err);
+  return run;
+}
+
+// Files in `dir` (the captured output files are removed by rayster() before this is called).
+int file_count(const TempDir& dir) {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(dir.path)) {
+    (void)entry;
+    ++n;
+  }
+  return n;
+}
+
+int line_count(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("rayster raycast writes the PNG and the EXR it is asked for", "[raycast][cli]") {
+  TempDir dir;
+  const Run run = run_rayster(
+      dir, "raycast --size 64x48 -q -o " + (dir / "out.png") + " --aov " + (dir / "out.exr"));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  CHECK(fs::file_size(dir / "out.png") > 0);
+  const rayster::Framebuffer fb = rayster::read_exr(dir / "out.exr");
+  CHECK(fb.width == 64);
+  CHECK(fb.height == 48);
+}
+
+TEST_CASE("rayster raycast gives the same EXR for --threads 1 and --threads 2", "[raycast][cli]") {
+  TempDir dir;
+  REQUIRE(run_rayster(dir, "raycast --size 160x120 -q --threads 1 -o " + (dir / "a.png") +
+                               " --aov " + (dir / "a.exr"))
+              .exit_code == 0);
+  REQUIRE(run_rayster(dir, "raycast --size 160x120 -q --threads 2 -o " + (dir / "b.png") +
+                               " --aov " + (dir / "b.exr"))
+              .exit_code == 0);
+  const rayster::Framebuffer a = rayster::read_exr(dir / "a.exr"),
+                             b = rayster::read_exr(dir / "b.exr");
+  REQUIRE(a.pixel_count() == b.pixel_count());
+  bool same = true;
+  for (std::size_t i = 0; i < a.pixel_count(); ++i) {
+    same = same && a.color[i] == b.color[i] && a.z[i] == b.z[i] &&
+           a.object_id[i] == b.object_id[i] && a.prim_id[i] == b.prim_id[i] &&
+           a.normal[i] == b.normal[i];
+  }
+  CHECK(same);
+  CHECK(read_text(dir / "a.png") == read_text(dir / "b.png"));
+}
+
+TEST_CASE("rayster raycast --explain --json prints one JSON document naming the nearest crossing",
+          "[raycast][cli]") {
+  TempDir dir;
+  const Run run = run_rayster(dir, "raycast --size 64x48 --explain 40,30 --json");
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(run.out);  // throws if not one document
+  CHECK(j["pixel"] == nlohmann::json::array({40, 30}));
+  REQUIRE(j["crossings"].is_array());
+  REQUIRE(!j["crossings"].empty());
+  const std::size_t nearest = j["nearest"];
+  CHECK(j["crossings"][nearest]["prim"] == j["render_hit"]["prim"]);
+  CHECK(j["matches_render"] == true);
+  CHECK(j["shading"].is_object());
+  CHECK(file_count(dir) == 0);  // an explain run without -o writes no image
+}
+
+TEST_CASE("rayster raycast --explain prints the slide's three steps and the shading",
+          "[raycast][cli]") {
+  TempDir dir;
+  const Run run = run_rayster(dir, "raycast --explain 320,300");
+  REQUIRE(run.exit_code == 0);
+  const std::size_t one = run.out.find("1. Send ray from eye through pixel centre");
+  const std::size_t two = run.out.find("2. Intersect ray with each object");
+  const std::size_t three = run.out.find("3. Select nearest intersection");
+  const std::size_t shading = run.out.find("\nShading");
+  REQUIRE(one != std::string::npos);
+  REQUIRE(two != std::string::npos);
+  REQUIRE(three != std::string::npos);
+  REQUIRE(shading != std::string::npos);
+  CHECK(one < two);
+  CHECK(two < three);
+  CHECK(three < shading);
+}
+
+TEST_CASE("bad input to rayster raycast: one message, exit code 2, no files", "[raycast][cli]") {
+  TempDir dir;
+  const std::string png = dir / "out.png", exr = dir / "out.exr";
+  const std::string outputs = " -o " + png + " --aov " + exr;
+  std::string args, expect;
+  SECTION("a scene with an error") {
+    std::ofstream(dir / "bad.json")
+        << "{ \"objects\": [ { \"shape\": { \"type\": \"sphere\", \"radius\": -1 } } ] }\n";
+    args = "raycast " + (dir / "bad.json") + outputs;
+    expect = "bad.json";
+  }
+  SECTION("a scene file that does not exist") {
+    args = "raycast " + (dir / "missing.json") + outputs;
+    expect = "missing.json";
+  }
+  SECTION("--explain outside the image") {
+    args = "raycast --size 64x48 --explain 64,10" + outputs;
+    expect = "--explain";
+  }
+  SECTION("--explain with a negative coordinate") {
+    args = "raycast --size 64x48 --explain 3,-1" + outputs;
+    expect = "--explain";
+  }
+  SECTION("--size 0x0") {
+    args = "raycast --size 0x0" + outputs;
+    expect = "--size";
+  }
+  SECTION("an output folder that does not exist") {
+    args = "raycast --size 64x48 -o " + (dir / "no/such/folder/out.png");
+    expect = "out.png";
+  }
+  SECTION("an output path that is a folder") {
+    fs::create_directory(dir / "folder.png");
+    args = "raycast --size 64x48 -o " + (dir / "folder.png");
+    expect = "folder.png";
+  }
+  const int files_before = file_count(dir);
+  const Run run = run_rayster(dir, args);
+  INFO("rayster " << args << "\nstderr: " << run.err);
+  CHECK(run.exit_code == 2);
+  CHECK(line_count(run.err) == 1);
+  CHECK(run.err.find(expect) != std::string::npos);
+  CHECK(run.out.empty());
+  CHECK_FALSE(fs::exists(png));
+  CHECK_FALSE(fs::exists(exr));
+  CHECK(file_count(dir) == files_before);
+}
