@@ -1,0 +1,196 @@
+// bench_raster.cpp: `rayster bench raster [SCENE] [--json] [--repeats N] [--shading MODE]`.
+//
+// At 1280x720, for 1 and 2 threads, over `repeats` frames after one warm-up frame (min and
+// median):
+//   frame       what one frame costs: make_frame (the shared vertex stage) + Rasterizer::render
+//               (binning, setup, rasterization and depth test, resolve, the shared fragment
+//               stage writing every AOV); no file writes
+//   vertex      make_frame alone (part of frame)
+//   raster      Rasterizer::render alone (part of frame)
+//   visibility  Rasterizer::rasterize, measured separately: stages 2-10 without shading
+// SCENE is a benchmark scene name (app/bench_scenes.h) or a scene file (rendered at 1280x720);
+// without it: fill-1, fill-8, mesh-1k, mesh-100k, mesh-1m, tiny-1m.
+//
+// Measuring conditions (docs/performance.md): the Rasterizer and its buffers (bins, tile
+// scratch, HitBuffer, Framebuffer) are made once and reused by every frame; glibc's malloc is
+// told to keep freed memory (no mmap for big blocks, no trimming), as for the llvmpipe
+// reference figures, so that the frame's own allocations (the vertex stage's arrays) are not
+// paid for in page faults on every repeat.
+#include <fmt/core.h>
+#include <malloc.h>
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/bench_scenes.h"
+#include "app/commands.h"
+#include "app/render_cli.h"
+#include "common/error.h"
+#include "common/frame.h"
+#include "common/scene_loader.h"
+#include "raster/raster.h"
+
+namespace rayster::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct BenchArgs {
+  std::string scene;
+  bool json = false;
+  int repeats = 7;
+  std::string shading = "gouraud";
+};
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+struct Stats {
+  double min = 0.0, median = 0.0;  // milliseconds
+};
+
+Stats stats(std::vector<double> samples) {
+  std::sort(samples.begin(), samples.end());
+  const std::size_t n = samples.size();
+  const double median = n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+  return {samples.front() * 1e3, median * 1e3};
+}
+
+struct Result {
+  std::string scene;
+  std::size_t triangles = 0;
+  int threads = 0;
+  Stats frame, vertex, raster, visibility;
+  double mtris_per_s = 0.0;  // triangles / median frame time
+};
+
+Scene load_bench_scene(const std::string& name) {
+  const std::vector<std::string> names = bench_scene_names();
+  if (std::find(names.begin(), names.end(), name) != names.end() || !std::filesystem::exists(name))
+    return bench_scene(name);  // throws InputError for an unknown name that is not a file
+  Scene scene = load_scene(name);
+  scene.image.width = 1280;
+  scene.image.height = 720;
+  return scene;
+}
+
+void bench_scene_threads(const std::string& name, const Scene& scene, const RenderOptions& base,
+                         int threads, int repeats, std::vector<Result>& out) {
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+  RenderOptions options = base;
+  options.threads = threads;
+  raster::Rasterizer rasterizer;
+  std::vector<double> frame, vertex, raster, visibility;
+  for (int r = 0; r <= repeats; ++r) {  // r == 0: the warm-up frame, not counted
+    const Clock::time_point t0 = Clock::now();
+    const Frame f = make_frame(scene, options);
+    const double v = seconds_since(t0);
+    const Clock::time_point t1 = Clock::now();
+    rasterizer.render(f);
+    const double s = seconds_since(t1);
+    const Clock::time_point t2 = Clock::now();
+    rasterizer.rasterize(f);
+    const double vis = seconds_since(t2);
+    if (r == 0) continue;
+    vertex.push_back(v);
+    raster.push_back(s);
+    frame.push_back(v + s);
+    visibility.push_back(vis);
+  }
+  Result res;
+  res.scene = name;
+  res.triangles = scene.triangle_count();
+  res.threads = threads;
+  res.frame = stats(frame);
+  res.vertex = stats(vertex);
+  res.raster = stats(raster);
+  res.visibility = stats(visibility);
+  res.mtris_per_s = double(res.triangles) / (res.frame.median * 1e-3) / 1e6;
+  out.push_back(res);
+}
+
+void run_bench(const BenchArgs& args) {
+  if (args.repeats < 1)
+    throw InputError("", "--repeats", fmt::format("must be at least 1, got {}", args.repeats));
+  RenderOptions base;
+  base.shading = parse_shading(args.shading);
+  std::vector<std::string> names;
+  if (args.scene.empty())
+    names = {"fill-1", "fill-8", "mesh-1k", "mesh-100k", "mesh-1m", "tiny-1m"};
+  else
+    names = {args.scene};
+  std::vector<Scene> scenes;
+  for (const std::string& n : names) scenes.push_back(load_bench_scene(n));  // all errors first
+
+  // Keep freed memory in the process (see the top of this file).
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
+
+  if (!args.json)
+    fmt::print("rayster bench raster: {}x{}, {} shading, median and min of {} frames after a "
+               "warm-up; buffers reused, malloc keeps freed memory\n\n"
+               "{:<10} {:>9} {:>7} {:>17} {:>9} {:>9} {:>11} {:>8}\n",
+               scenes.front().image.width, scenes.front().image.height, args.shading, args.repeats,
+               "scene", "triangles", "threads", "frame ms med/min", "vertex", "raster",
+               "visibility", "Mtris/s");
+  std::vector<Result> results;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    for (int threads : {1, 2}) {
+      bench_scene_threads(names[i], scenes[i], base, threads, args.repeats, results);
+      const Result& r = results.back();
+      if (!args.json)
+        fmt::print("{:<10} {:>9} {:>7} {:>8.2f} /{:>7.2f} {:>9.2f} {:>9.2f} {:>11.2f} {:>8.1f}\n",
+                   r.scene, r.triangles, r.threads, r.frame.median, r.frame.min, r.vertex.median,
+                   r.raster.median, r.visibility.median, r.mtris_per_s);
+    }
+  }
+  if (args.json) {
+    nlohmann::json rows = nlohmann::json::array();
+    auto st = [](const Stats& s) { return nlohmann::json{{"min", s.min}, {"median", s.median}}; };
+    for (const Result& r : results)
+      rows.push_back({{"scene", r.scene},
+                      {"triangles", r.triangles},
+                      {"threads", r.threads},
+                      {"frame_ms", st(r.frame)},
+                      {"vertex_ms", st(r.vertex)},
+                      {"raster_ms", st(r.raster)},
+                      {"visibility_ms", st(r.visibility)},
+                      {"mtris_per_s", r.mtris_per_s}});
+    const nlohmann::json doc = {{"benchmark", "raster"},
+                                {"width", scenes.front().image.width},
+                                {"height", scenes.front().image.height},
+                                {"shading", args.shading},
+                                {"repeats", args.repeats},
+                                {"results", rows}};
+    fmt::print("{}\n", doc.dump(2));
+  }
+}
+
+}  // namespace
+
+void add_bench_raster_command(CLI::App& bench) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = bench.add_subcommand(
+      "raster", "Rasterizer frame time (ms) and Mtris/s at 1280x720, 1 and 2 threads");
+  cmd->add_option("SCENE", args->scene,
+                  "A benchmark scene (fill-1, fill-8, mesh-1k, mesh-100k, mesh-1m, tiny-1m, "
+                  "default) or a scene file; default: all but default");
+  cmd->add_flag("--json", args->json, "One JSON document on stdout");
+  cmd->add_option("--repeats", args->repeats, "Frames per measurement (min and median are shown)")
+      ->capture_default_str();
+  cmd->add_option("--shading", args->shading, "flat, gouraud or phong")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
+      ->capture_default_str();
+  cmd->callback([args] { run_bench(*args); });
+}
+
+}  // namespace rayster::app

@@ -1,0 +1,105 @@
+// cmd_raster.cpp: `rayster raster [SCENE] -o OUT.png [--aov OUT.exr] [--shading ...]
+// [--interp perspective|affine] [--size WxH] [--threads N] [--cull none|back]
+// [--no-depth-test] [--explain X,Y [--json]] [--steps DIR [--every N]]`.
+//
+// The shared work (options, scene, outputs) is app/render_cli.h's; this file adds the
+// rasterizer's own options, renders, explains or writes the steps (raster/, docs/raster.md).
+#include <fmt/core.h>
+#include <tbb/global_control.h>
+
+#include <memory>
+#include <optional>
+
+#include "app/commands.h"
+#include "app/render_cli.h"
+#include "common/error.h"
+#include "common/frame.h"
+#include "raster/explain.h"
+#include "raster/raster.h"
+#include "raster/steps.h"
+
+namespace rayster::app {
+
+namespace {
+
+struct RasterArgs {
+  RenderArgs render;
+  std::string interp = "perspective";
+  bool no_depth_test = false;
+  std::string steps;  // --steps DIR ("" = none)
+  int every = 1;
+  bool every_given = false;
+};
+
+void run_raster(RasterArgs& args) {
+  // Everything that can be wrong with the input is found here, before any work or output.
+  const Interpolation interp = parse_interp(args.interp);
+  Scene scene = prepare(args.render);
+  args.render.options.interp = interp;
+  raster::RasterOptions options;
+  options.depth_test = !args.no_depth_test;
+  raster::StepsOptions steps{args.steps, args.every};
+  if (args.every_given && args.steps.empty())
+    throw InputError("", "--every", "goes with --steps DIR");
+  if (!args.steps.empty()) raster::check_steps(steps, scene.triangle_count());
+
+  // --threads N: every parallel loop of the frame (the shared vertex stage included) runs
+  // with at most N workers.
+  std::optional<tbb::global_control> limit;
+  if (args.render.options.threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(args.render.options.threads));
+
+  const Frame frame = make_frame(scene, args.render.options);
+  const bool quiet = args.render.quiet || args.render.json;
+  if (args.render.explain_pixel) {
+    const raster::RasterExplanation e = raster::explain_pixel(frame, options, *args.render.explain_pixel);
+    if (args.render.json)
+      fmt::print("{}\n", raster::to_json(e, frame).dump(2));
+    else
+      fmt::print("{}", raster::to_string(e, frame));
+  }
+  if (!args.render.output.empty()) {
+    raster::Rasterizer rasterizer(options);
+    const Framebuffer& fb = rasterizer.render(frame);
+    RenderArgs out = args.render;
+    out.quiet = quiet;
+    write_outputs(out, fb);
+  }
+  if (!args.steps.empty()) {
+    const raster::StepsResult r = raster::write_steps(frame, options, steps);
+    if (!quiet) {
+      fmt::print("wrote {} step(s) to {}/ (color_NNNN.png, depth_NNNN.png, contact_sheet.png)\n",
+                 r.frames, args.steps);
+      if (!r.labels) fmt::print("note: no font found, the depth scale has no labels\n");
+    }
+  }
+}
+
+}  // namespace
+
+void add_raster_command(CLI::App& app) {
+  auto args = std::make_shared<RasterArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "raster",
+      "Z-buffer rasterization (seed: \"warp all of space so that all the rays are parallel, then "
+      "drop z and draw\", keeping z for visibility): clip, divide, viewport, edge functions, "
+      "z-buffer");
+  add_render_options(*cmd, args->render);
+  cmd->add_option("--interp", args->interp,
+                  "How varyings are blended across a triangle: perspective (correct) or affine "
+                  "(linear in screen space, the artifact the seed warns about)")
+      ->capture_default_str();  // checked by parse_interp: one message, exit 2
+  cmd->add_flag("--no-depth-test", args->no_depth_test,
+                "Draw without the z-buffer: triangles in submission order, the last one wins");
+  cmd->add_option("--steps", args->steps,
+                  "Write the colour and depth buffers after every triangle (or every N) to this "
+                  "folder, plus a contact sheet");
+  cmd->add_option("--every", args->every,
+                  fmt::format("With --steps: triangles per frame (at most {} frames)",
+                              raster::kMaxStepFrames))
+      ->each([args](const std::string&) { args->every_given = true; })
+      ->capture_default_str();
+  cmd->callback([args] { run_raster(*args); });
+}
+
+}  // namespace rayster::app

@@ -1,0 +1,31 @@
+// options.h: the rasterizer's own settings, beside the shared RenderOptions (shading, --interp,
+// --cull, --threads) that every stage reads from the Frame.
+#pragma once
+
+#include <string>
+
+namespace rayster::raster {
+
+// Which pixel centres exactly on an edge a triangle owns (a named setting, as in Mesa's
+// softpipe). Coverage is "centre inside the triangle"; a centre *on* an edge needs a tie rule.
+enum class FillRule {
+  // Direct3D's and OpenGL implementations' rule, in image coordinates (y down): a centre on an
+  // edge is inside when the edge is a *left* edge (the interior lies to its right, i.e. the
+  // edge function grows with x) or a *top* edge (horizontal, interior below it). Two triangles
+  // that share an edge lie on opposite sides of it, so exactly one of them owns each centre
+  // on it: no cracks, no pixel drawn twice.
+  TopLeft,
+  // Every centre on an edge is inside: shared edges are drawn by both triangles. Only for
+  // showing why a tie rule is needed (tests, lectures); not reachable from the command line.
+  Inclusive,
+};
+
+struct RasterOptions {
+  bool depth_test = true;                 // false: --no-depth-test, last writer wins
+  FillRule fill_rule = FillRule::TopLeft;
+  bool count_coverage = false;            // also count fragments per pixel (overdraw; tests)
+};
+
+std::string to_string(FillRule rule);  // "top-left", "inclusive"
+
+}  // namespace rayster::raster

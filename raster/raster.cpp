@@ -1,0 +1,107 @@
+#include "raster/raster.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "common/fragment_stage.h"
+#include "raster/rasterize.h"
+#include "raster/setup.h"
+
+namespace rayster::raster {
+
+void draw_bin(const Frame& frame, const FrameGeometry& g, std::span<const BinEntry> entries,
+              const RasterOptions& options, TileState& state) {
+  const int width = frame.width(), height = frame.height();
+  TriangleSetup s;
+  for (const BinEntry& entry : entries) {
+    setup_triangle(g.triangle(frame, entry), options.fill_rule, frame.options.interp, width,
+                   height, s);  // stage 6
+    if (s.degenerate) continue;
+    const auto id = std::int32_t(state.drawn.size());
+    state.drawn.push_back(resolve_setup(s));
+    rasterize_in_tile(s, id, state, options);  // stages 8, 9
+  }
+}
+
+// Per-thread tile state: allocated once per worker thread, reused for every tile it draws.
+struct Rasterizer::Scratch {
+  tbb::enumerable_thread_specific<TileState> tiles;
+};
+
+Rasterizer::Rasterizer(RasterOptions options)
+    : options_(options), scratch_(std::make_unique<Scratch>()) {}
+Rasterizer::~Rasterizer() = default;
+
+const HitBuffer& Rasterizer::rasterize(const Frame& frame) {
+  run(frame, false);
+  return hits_;
+}
+
+const Framebuffer& Rasterizer::render(const Frame& frame) {
+  run(frame, true);
+  return fb_;
+}
+
+void Rasterizer::run(const Frame& frame, bool shade) {
+  const int width = frame.width(), height = frame.height();
+  if (hits_.width != width || hits_.height != height) hits_ = HitBuffer(width, height);
+  const vec3 background = frame.scene->image.background;
+  if (shade && (fb_.width != width || fb_.height != height)) fb_ = Framebuffer(width, height, background);
+  if (options_.count_coverage) coverage_.assign(std::size_t(width) * height, 0);
+
+  tbb::task_arena arena(frame.options.threads > 0 ? frame.options.threads
+                                                  : tbb::task_arena::automatic);
+  arena.execute([&] {
+    bin_frame(frame, geometry_);  // stages 2-7
+    const Bins& bins = geometry_.bins;
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, bins.tiles.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          TileState& state = scratch_->tiles.local();
+          for (std::size_t t = range.begin(); t != range.end(); ++t) {
+            const Tile& tile = bins.tiles[t];
+            state.clear(tile, options_.count_coverage);                // Z-buffer <- FAR
+            draw_bin(frame, geometry_, bins.bin(t), options_, state);  // stages 6, 8, 9
+            resolve_tile(state, frame.options.interp, hits_);          // stage 10
+            if (options_.count_coverage)
+              for (int y = tile.y0; y < tile.y1; ++y)
+                std::copy_n(state.coverage + (y - tile.y0) * TileState::kSide, tile.width(),
+                            coverage_.begin() + std::ptrdiff_t(std::size_t(y) * width + tile.x0));
+            if (!shade) continue;
+            // The framebuffer is reused between frames: give background pixels their clear
+            // values again (Framebuffer's constructor, "Framebuffer[i, j] <- background").
+            for (int y = tile.y0; y < tile.y1; ++y)
+              for (int x = tile.x0; x < tile.x1; ++x) {
+                if (!hits_.at(x, y).background()) continue;
+                const std::size_t i = fb_.index(x, y);
+                fb_.color[i] = vec4(background, 0.0f);
+                fb_.z[i] = std::numeric_limits<float>::infinity();
+                fb_.object_id[i] = kBackground;
+                fb_.prim_id[i] = kBackground;
+                fb_.normal[i] = vec3(0.0f);
+              }
+            shade_tile(frame, hits_, tile, fb_);  // stage 11 (shared)
+          }
+        });
+  });
+}
+
+HitBuffer rasterize(const Frame& frame, const RasterOptions& options) {
+  Rasterizer r(options);
+  r.rasterize(frame);
+  return r.hits();
+}
+
+Framebuffer render(const Frame& frame, const RasterOptions& options, HitBuffer* hits) {
+  Rasterizer r(options);
+  Framebuffer fb = r.render(frame);
+  if (hits) *hits = r.hits();
+  return fb;
+}
+
+}  // namespace rayster::raster

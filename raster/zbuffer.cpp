@@ -1,0 +1,72 @@
+#include "raster/zbuffer.h"
+
+#include <algorithm>
+
+namespace rayster::raster {
+
+ResolveSetup resolve_setup(const TriangleSetup& s) {
+  return {s.ref, s.ox, s.oy, s.inv_w, s.b1, s.b2};
+}
+
+void TileState::clear(const Tile& t, bool clear_coverage) {
+  tile = t;
+  std::fill(std::begin(depth), std::end(depth), kDepthClear);
+  std::fill(std::begin(winner), std::end(winner), -1);
+  if (clear_coverage) std::fill(std::begin(coverage), std::end(coverage), std::uint16_t(0));
+  drawn.clear();
+}
+
+Hit resolve_hit(const ResolveSetup& s, Interpolation interp, int x, int y) {
+  const double px = x + kPixelCenter - s.ox, py = y + kPixelCenter - s.oy;
+  const double inv_w = s.inv_w.v0 + s.inv_w.dx * px + s.inv_w.dy * py;
+  const double b1 = s.b1.v0 + s.b1.dx * px + s.b1.dy * py;
+  const double b2 = s.b2.v0 + s.b2.dx * px + s.b2.dy * py;
+  const double w = 1.0 / inv_w;  // the eye depth: w_clip = -z_eye for a perspective camera
+  Hit hit;
+  hit.object = s.ref.object;
+  hit.prim = s.ref.prim;
+  hit.depth = float(w);
+  const double scale = interp == Interpolation::Perspective ? w : 1.0;  // (b/w) / (1/w)
+  hit.b1 = float(b1 * scale);
+  hit.b2 = float(b2 * scale);
+  return hit;
+}
+
+[[gnu::target_clones("avx512f", "avx2", "default")]]
+void resolve_tile(const TileState& state, Interpolation interp, HitBuffer& hits) {
+  const Tile& t = state.tile;
+  const bool perspective = interp == Interpolation::Perspective;
+  for (int y = t.y0; y < t.y1; ++y) {
+    const std::int32_t* winner = state.winner + (y - t.y0) * TileState::kSide;
+    Hit* out = &hits.at(t.x0, y);
+    const int n = t.width();
+    // Runs of pixels won by the same triangle (long ones on big triangles): the same
+    // arithmetic as resolve_hit, pixel by pixel, in a loop the compiler can vectorize.
+    for (int i = 0; i < n;) {
+      const std::int32_t w = winner[i];
+      int j = i + 1;
+      while (j < n && winner[j] == w) ++j;
+      if (w < 0) {
+        std::fill(out + i, out + j, Hit{});
+      } else {
+        const ResolveSetup& s = state.drawn[std::size_t(w)];
+        const double py = y + kPixelCenter - s.oy;
+        float depth[TileState::kSide], b1[TileState::kSide], b2[TileState::kSide];
+        const int x0 = t.x0 + i;
+        for (int k = 0; k < j - i; ++k) {
+          const double px = (x0 + k) + kPixelCenter - s.ox;
+          const double inv_w = s.inv_w.v0 + s.inv_w.dx * px + s.inv_w.dy * py;
+          const double rw = 1.0 / inv_w;
+          const double scale = perspective ? rw : 1.0;
+          depth[k] = float(rw);
+          b1[k] = float((s.b1.v0 + s.b1.dx * px + s.b1.dy * py) * scale);
+          b2[k] = float((s.b2.v0 + s.b2.dx * px + s.b2.dy * py) * scale);
+        }
+        for (int k = 0; k < j - i; ++k) out[i + k] = {depth[k], s.ref.object, s.ref.prim, b1[k], b2[k]};
+      }
+      i = j;
+    }
+  }
+}
+
+}  // namespace rayster::raster
