@@ -11,5 +11,6 @@ void add_raster_command(CLI::App& app);
 // `rayster bench` is the parent; each renderer adds its own benchmark under it.
 void add_bench_raycast_command(CLI::App& bench);
 void add_bench_raster_command(CLI::App& bench);
+void add_compare_command(CLI::App& app); void add_bench_compare_command(CLI::App& bench);
 
 }  // namespace rayster::app

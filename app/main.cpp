@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   add_bench_raycast_command(*bench);
   add_bench_raster_command(*bench);
+  add_compare_command(app); add_bench_compare_command(*bench);
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "common/error.h"
+#include "common/hit.h"
 
 namespace rayster {
 
@@ -102,6 +103,14 @@ void write_exr(const Framebuffer& fb, const std::string& path) {
   write_image(image, path);
 }
 
+namespace {
+// An ID channel's value as an int: negatives and values past int32 (some tools store the
+// background as "all bits set", 4294967295) are the background.
+std::int32_t id_from_float(float v) {
+  return (v >= 0.0f && v < 2147483648.0f) ? std::int32_t(v) : kBackground;
+}
+}  // namespace
+
 Framebuffer read_exr(const std::string& path) {
   OIIO::ImageBuf image(path);
   if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT))
@@ -121,8 +130,8 @@ Framebuffer read_exr(const std::string& path) {
     const float* p = px + std::size_t(nc) * i;
     fb.color[i] = vec4(p[channel[0]], p[channel[1]], p[channel[2]], p[channel[3]]);
     fb.z[i] = p[channel[4]];
-    fb.object_id[i] = std::int32_t(p[channel[5]]);
-    fb.prim_id[i] = std::int32_t(p[channel[6]]);
+    fb.object_id[i] = id_from_float(p[channel[5]]);
+    fb.prim_id[i] = id_from_float(p[channel[6]]);
     fb.normal[i] = vec3(p[channel[7]], p[channel[8]], p[channel[9]]);
   }
   return fb;

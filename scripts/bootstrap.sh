@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Rayster's two entry points on a fresh Debian 12 machine (README.md):
 #
-#   scripts/bootstrap.sh run    install what is missing, build, run the main job on the
-#                               built-in default scene
+#   scripts/bootstrap.sh run    install what is missing, build, render the built-in default
+#                               scene both ways and compare (report in rayster-out/compare/)
 #   scripts/bootstrap.sh test   install what is missing, build, run every test (ctest)
 #
 # Only Debian packages are fetched (apt-get, skipped when everything is present); the build
@@ -49,9 +49,8 @@ case "$mode" in
     mkdir -p "$out"
     echo "== the built-in default scene"
     "$bin" info
-    echo "== ray casting it (rayster raycast) and rasterizing it (rayster raster)"
-    "$bin" raycast -o "$out/raycast.png" --aov "$out/raycast.exr"
-    "$bin" raster -o "$out/raster.png" --aov "$out/raster.exr"
+    echo "== rendering it both ways (ray casting, z-buffer rasterization) and comparing"
+    "$bin" compare --out "$out/compare"
     ;;
   test)
     install_missing_packages

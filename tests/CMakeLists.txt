@@ -20,3 +20,6 @@ foreach(scene ${BAD_SCENES})
            COMMAND ${CMAKE_COMMAND} -DRAYSTER=$<TARGET_FILE:rayster> -DSCENE=${scene}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_scene.cmake)
 endforeach()
+
+# The equivalence suite and the mutation catalogue (docs/compare.md).
+include(${CMAKE_CURRENT_SOURCE_DIR}/equivalence.cmake)

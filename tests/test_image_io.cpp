@@ -107,3 +107,19 @@ TEST_CASE("an EXR without Rayster's channels is refused naming the missing chann
   CHECK_THROWS_WITH(read_exr((dir / "rgb.exr").string()), Catch::Contains("channel A"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("IDs stored as 'all bits set' or negative read back as the background", "[image]") {
+  const fs::path dir = fresh_dir("ids");
+  OIIO::ImageSpec spec(3, 1, 10, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"R", "G", "B", "A", "Z", "objectID", "primID", "N.x", "N.y", "N.z"};
+  OIIO::ImageBuf image(spec);
+  const float ids[3] = {4294967295.0f, -1.0f, 7.0f};
+  for (int x = 0; x < 3; ++x) {
+    image.setpixel(x, 0, 0, std::vector<float>{0, 0, 0, 0, 1, ids[x], ids[x], 0, 0, 1}.data());
+  }
+  REQUIRE(image.write((dir / "ids.exr").string()));
+  const Framebuffer fb = read_exr((dir / "ids.exr").string());
+  CHECK(fb.object_id == std::vector<std::int32_t>{-1, -1, 7});
+  CHECK(fb.prim_id == std::vector<std::int32_t>{-1, -1, 7});
+  fs::remove_all(dir);
+}
