@@ -15,48 +15,15 @@
 #include <nlohmann/json.hpp>
 
 #include "common/image_io.h"
+#include "tests/cli_support.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("rayster-compare-test-" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
+using namespace rayster::testing;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-Run compare(const TempDir& dir, const std::string& args) {
-  const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = std::string("\"") + RAYSTER_BINARY + "\" compare " + args + " >\"" +
-                              out + "\" 2>\"" + err + "\"";
-  const int status = std::system(command.c_str());
-  Run run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = read_text(out);
-  run.err = read_text(err);
-  return run;
-}
+Run compare(const TempDir& dir, const std::string& args) { return run_rayster(dir, "compare " + args); }
 
 std::string scene(const std::string& name) { return std::string(RAYSTER_SOURCE_DIR) + "/scenes/" + name; }
 

@@ -14,70 +14,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/cli_support.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("rayster-raster-cli-" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs `rayster ARGS` in `dir`, with stdout and stderr captured to files outside it.
-Run rayster(const TempDir& dir, const std::string& args) {
-  const fs::path out = dir.path.string() + ".stdout", err = dir.path.string() + ".stderr";
-  const std::string command = "cd \"" + dir.path.string() + "\" && \"" + RAYSTER_BINARY + "\" " + args +
-                              " >\"" + out.string() + "\" 2>\"" + err.string() + "\"";
-  const int status = std::system(command.c_str());
-  Run run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = read_text(out);
-  run.err = read_text(err);
-  fs::remove(out);
-  fs::remove(err);
-  return run;
-}
-
-int files_in(const fs::path& dir) {
-  int n = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) n += entry.is_regular_file() ? 1 : 0;
-  return n;
-}
-
-int lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
+using namespace rayster::testing;
 
 // Bad input: exit 2, exactly one line on stderr mentioning `phrase`, nothing written.
 void check_refused(const std::string& args, const std::string& phrase) {
   TempDir dir;
-  const Run r = rayster(dir, args);
+  const Run r = run_rayster(dir, args);
   INFO("rayster " << args << "\nstderr: " << r.err);
   CHECK(r.exit_code == 2);
-  CHECK(lines(r.err) == 1);
+  CHECK(line_count(r.err) == 1);
   CHECK(r.err.find(phrase) != std::string::npos);
   CHECK(files_in(dir.path) == 0);
 }
@@ -86,7 +37,7 @@ void check_refused(const std::string& args, const std::string& phrase) {
 
 TEST_CASE("rayster raster writes the PNG and the AOV file", "[raster]") {
   TempDir dir;
-  const Run r = rayster(dir, "raster --size 160x120 -o out.png --aov out.exr");
+  const Run r = run_rayster(dir, "raster --size 160x120 -o out.png --aov out.exr");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(fs::file_size(dir.path / "out.png") > 0);
@@ -95,14 +46,14 @@ TEST_CASE("rayster raster writes the PNG and the AOV file", "[raster]") {
 
 TEST_CASE("rayster raster gives the same image for --threads 1 and 2", "[raster]") {
   TempDir dir;
-  REQUIRE(rayster(dir, "raster --size 200x150 --shading gouraud --threads 1 -o one.png").exit_code == 0);
-  REQUIRE(rayster(dir, "raster --size 200x150 --shading gouraud --threads 2 -o two.png").exit_code == 0);
+  REQUIRE(run_rayster(dir, "raster --size 200x150 --shading gouraud --threads 1 -o one.png").exit_code == 0);
+  REQUIRE(run_rayster(dir, "raster --size 200x150 --shading gouraud --threads 2 -o two.png").exit_code == 0);
   CHECK(read_text(dir.path / "one.png") == read_text(dir.path / "two.png"));
 }
 
 TEST_CASE("rayster raster --explain --json prints one JSON document", "[raster]") {
   TempDir dir;
-  const Run r = rayster(dir, "raster --size 160x120 --explain 80,70 --json");
+  const Run r = run_rayster(dir, "raster --size 160x120 --explain 80,70 --json");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -115,7 +66,7 @@ TEST_CASE("rayster raster --explain --json prints one JSON document", "[raster]"
 
 TEST_CASE("rayster raster --explain prints the stages in words", "[raster]") {
   TempDir dir;
-  const Run r = rayster(dir, "raster --size 160x120 --explain 80,70");
+  const Run r = run_rayster(dir, "raster --size 160x120 --explain 80,70");
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("depth test") != std::string::npos);
   CHECK(r.out.find("Winner") != std::string::npos);
@@ -123,7 +74,7 @@ TEST_CASE("rayster raster --explain prints the stages in words", "[raster]") {
 
 TEST_CASE("rayster raster --steps writes numbered frames", "[raster]") {
   TempDir dir;
-  const Run r = rayster(dir, "raster --size 64x48 -o out.png --steps frames --every 2000 -q");
+  const Run r = run_rayster(dir, "raster --size 64x48 -o out.png --steps frames --every 2000 -q");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(fs::exists(dir.path / "frames" / "color_0001.png"));
@@ -149,16 +100,16 @@ TEST_CASE("rayster raster refuses a broken scene file, naming it", "[raster]") {
     std::ofstream bad(dir / "broken.json");
     bad << "{ \"objects\": [ { \"shape\": { \"type\": \"sphere\" } ], }\n";
   }
-  const Run r = rayster(dir, "raster broken.json -o out.png");
+  const Run r = run_rayster(dir, "raster broken.json -o out.png");
   CHECK(r.exit_code == 2);
-  CHECK(lines(r.err) == 1);
+  CHECK(line_count(r.err) == 1);
   CHECK(r.err.find("broken.json") != std::string::npos);
   CHECK(!fs::exists(dir.path / "out.png"));
 }
 
 TEST_CASE("rayster bench raster --json reports every measurement", "[raster]") {
   TempDir dir;
-  const Run r = rayster(dir, "bench raster fill-1 --repeats 1 --json");
+  const Run r = run_rayster(dir, "bench raster fill-1 --repeats 1 --json");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -168,5 +119,5 @@ TEST_CASE("rayster bench raster --json reports every measurement", "[raster]") {
     CHECK(row["frame_ms"]["median"].get<double>() > 0.0);
     CHECK(row.contains("mtris_per_s"));
   }
-  CHECK(rayster(dir, "bench raster --repeats 0").exit_code == 2);
+  CHECK(run_rayster(dir, "bench raster --repeats 0").exit_code == 2);
 }

@@ -13,69 +13,13 @@
 #include <string>
 
 #include "common/image_io.h"
+#include "tests/cli_support.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh, empty folder for one test, removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() /
-           ("rayster-raycast-test-" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs `rayster ARGS` with stdout and stderr captured to files in `dir`.
-Run run_rayster(const TempDir& dir, const std::string& args) {
-  const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command =
-      std::string("\"") + RAYSTER_BINARY + "\" " + args + " >\"" + out + "\" 2>\"" + err + "\"";
-  const int status = std::system(command.c_str());
-  Run run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = read_text(out);
-  run.err = read_text(err);
-  fs::remove(out);
-  fs::remove(err);
-  return run;
-}
-
-// Files in `dir` (the captured output files are removed by rayster() before this is called).
-int file_count(const TempDir& dir) {
-  int n = 0;
-  for (const auto& entry : fs::directory_iterator(dir.path)) {
-    (void)entry;
-    ++n;
-  }
-  return n;
-}
-
-int line_count(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
+using namespace rayster::testing;
 
 }  // namespace
 
@@ -126,7 +70,7 @@ TEST_CASE("rayster raycast --explain --json prints one JSON document naming the 
   CHECK(j["crossings"][nearest]["prim"] == j["render_hit"]["prim"]);
   CHECK(j["matches_render"] == true);
   CHECK(j["shading"].is_object());
-  CHECK(file_count(dir) == 0);  // an explain run without -o writes no image
+  CHECK(files_in(dir.path) == 0);  // an explain run without -o writes no image
 }
 
 TEST_CASE("rayster raycast --explain prints the slide's three steps and the shading",
@@ -183,7 +127,7 @@ TEST_CASE("bad input to rayster raycast: one message, exit code 2, no files", "[
     args = "raycast --size 64x48 -o " + (dir / "folder.png");
     expect = "folder.png";
   }
-  const int files_before = file_count(dir);
+  const int files_before = files_in(dir.path);
   const Run run = run_rayster(dir, args);
   INFO("rayster " << args << "\nstderr: " << run.err);
   CHECK(run.exit_code == 2);
@@ -192,5 +136,5 @@ TEST_CASE("bad input to rayster raycast: one message, exit code 2, no files", "[
   CHECK(run.out.empty());
   CHECK_FALSE(fs::exists(png));
   CHECK_FALSE(fs::exists(exr));
-  CHECK(file_count(dir) == files_before);
+  CHECK(files_in(dir.path) == files_before);
 }
