@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "app/bench_scenes.h"
+#include "app/bench_stats.h"
 #include "app/commands.h"
 #include "app/render_cli.h"
 #include "common/error.h"
@@ -41,8 +42,6 @@ namespace rayster::app {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 struct BenchArgs {
   std::string scene;
   bool json = false;
@@ -50,19 +49,10 @@ struct BenchArgs {
   std::string shading = "gouraud";
 };
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-struct Stats {
-  double min = 0.0, median = 0.0;  // milliseconds
-};
-
-Stats stats(std::vector<double> samples) {
-  std::sort(samples.begin(), samples.end());
-  const std::size_t n = samples.size();
-  const double median = n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
-  return {samples.front() * 1e3, median * 1e3};
+// Samples in seconds -> min and median in milliseconds.
+Stats stats_ms(const std::vector<double>& seconds) {
+  const Stats s = stats(seconds);
+  return {s.min * 1e3, s.median * 1e3};
 }
 
 struct Result {
@@ -110,10 +100,10 @@ void bench_scene_threads(const std::string& name, const Scene& scene, const Rend
   res.scene = name;
   res.triangles = scene.triangle_count();
   res.threads = threads;
-  res.frame = stats(frame);
-  res.vertex = stats(vertex);
-  res.raster = stats(raster);
-  res.visibility = stats(visibility);
+  res.frame = stats_ms(frame);
+  res.vertex = stats_ms(vertex);
+  res.raster = stats_ms(raster);
+  res.visibility = stats_ms(visibility);
   res.mtris_per_s = double(res.triangles) / (res.frame.median * 1e-3) / 1e6;
   out.push_back(res);
 }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "app/bench_scenes.h"
+#include "app/bench_stats.h"
 #include "app/commands.h"
 #include "common/error.h"
 #include "common/frame.h"
@@ -34,28 +35,11 @@ namespace rayster::app {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 struct BenchArgs {
   std::string scene;
   bool json = false;
   int repeats = 5;
 };
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-struct Stats {
-  double min = 0.0, median = 0.0;  // seconds
-};
-
-Stats stats(std::vector<double> samples) {
-  std::sort(samples.begin(), samples.end());
-  const std::size_t n = samples.size();
-  const double median = n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
-  return {samples.front(), median};
-}
 
 // The same rays as Camera::pixel_ray, from a pinhole basis: the direction is affine in the
 // image point (its component along the view axis is 1), so d(x, y) = d0 + x dx + y dy.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "tests/check_near.h"
 #include "common/lighting.h"
 
 using namespace rayster;
@@ -16,14 +17,6 @@ namespace {
 
 constexpr float kEps = 1e-5f;
 
-// Component-wise |got - want| <= kEps, printing both on failure.
-#define CHECK_NEAR(got, want)                                                      \
-  do {                                                                             \
-    const auto g_ = (got);                                                         \
-    const auto w_ = (want);                                                        \
-    INFO("got " << rayster::to_string(g_) << ", want " << rayster::to_string(w_)); \
-    CHECK(glm::all(glm::lessThanEqual(glm::abs(g_ - w_), decltype(g_)(kEps))));    \
-  } while (0)
 
 // A light fixed to the camera (eye frame), so the numbers below are eye-space numbers.
 Light eye_light(vec4 position) {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "tests/check_near.h"
 #include "common/flat.h"
 #include "common/gouraud.h"
 #include "common/phong.h"
@@ -16,13 +17,6 @@ namespace {
 
 constexpr float kEps = 1e-5f;
 
-#define CHECK_NEAR(got, want)                                                      \
-  do {                                                                             \
-    const auto g_ = (got);                                                         \
-    const auto w_ = (want);                                                        \
-    INFO("got " << rayster::to_string(g_) << ", want " << rayster::to_string(w_)); \
-    CHECK(glm::all(glm::lessThanEqual(glm::abs(g_ - w_), decltype(g_)(kEps))));    \
-  } while (0)
 
 // One draw call's state: one eye-frame light, OpenGL's default light model. The Uniforms that
 // uniforms() returns point into this object: they follow later changes to its material and

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/check_near.h"
 #include "common/error.h"
 #include "common/texture.h"
 
@@ -19,13 +20,6 @@ namespace {
 
 constexpr float kEps = 1e-6f;
 
-#define CHECK_NEAR(got, want)                                                      \
-  do {                                                                             \
-    const auto g_ = (got);                                                         \
-    const auto w_ = (want);                                                        \
-    INFO("got " << rayster::to_string(g_) << ", want " << rayster::to_string(w_)); \
-    CHECK(glm::all(glm::lessThanEqual(glm::abs(g_ - w_), decltype(g_)(kEps))));    \
-  } while (0)
 
 // A 2 x 2 texture, rows from the bottom (t = 0) up:
 //   top    (j = 1):  T01 = green           T11 = blue, alpha 0
