@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   add_bench_raster_command(*bench);
   add_compare_command(app); add_bench_compare_command(*bench);
 
+  if (argc == 1) {  // a bare `rayster`: show what it can do
+    fmt::print("{}", app.help());
+    return 0;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -37,7 +41,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints the usage error
+    // A usage error is bad input too: one line, exit 2 (`rayster CMD --help` shows the usage).
+    fmt::print(stderr, "rayster: {}\n", e.what());
     return rayster::kExitBadInput;
   } catch (const rayster::InputError& e) {
     // Bad input: one message naming file, place and problem; nothing was written.
