@@ -26,9 +26,7 @@ VertexOut vertex_shader(const VertexIn& in, const Uniforms& u) {
 // Facing only: it chooses which of the two colours the fragments read.
 TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
                            const Uniforms& /*u*/) {
-  TriangleOut out;
-  out.front_facing = is_front_facing(a.varyings.p_eye, b.varyings.p_eye, c.varyings.p_eye);
-  return out;
+  return facing_only(a, b, c);
 }
 
 // Default fragment processing: color <- c_blinn-phong^p (the visible side's), textured.

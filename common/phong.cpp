@@ -14,9 +14,7 @@ VertexOut vertex_shader(const VertexIn& in, const Uniforms& u) {
 // Facing only: a two_side back face flips N in the fragment shader.
 TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
                            const Uniforms& /*u*/) {
-  TriangleOut out;
-  out.front_facing = is_front_facing(a.varyings.p_eye, b.varyings.p_eye, c.varyings.p_eye);
-  return out;
+  return facing_only(a, b, c);
 }
 
 // Fragment shader:
