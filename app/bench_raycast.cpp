@@ -4,7 +4,8 @@
 //   build    the Embree BVH build (rtcCommitScene), measured on its own
 //   vertex   the shared vertex stage (make_frame), on its own
 //   render   the full ray-cast render: rays, rtcIntersect16, the shared Phong fragment stage,
-//            every AOV into a Framebuffer; no file writes, no BVH build
+//            every AOV into a Framebuffer kept from frame to frame; no file writes, no BVH
+//            build
 //   bare     a bare Embree loop over the same scene and rays: the same tiles and 4x4
 //            rtcIntersect16 packets, rays from a precomputed pinhole basis, nothing stored
 //   ratio    bare time / render time (render throughput as a fraction of Embree's)
@@ -167,12 +168,15 @@ SceneResult bench_one(const std::string& name, const BenchArgs& args) {
     raycast::RaycastOptions ropt;
     ropt.progress = false;
 
-    // One warm-up of each, then render and bare alternately (so drift hits both alike).
-    (void)raycast::render(*embree, ropt);
+    // One warm-up of each, then render and bare alternately (so drift hits both alike). The
+    // render keeps its buffers from frame to frame, as an interactive renderer (and the
+    // rasterizer's benchmark, and OpenGL) does.
+    raycast::Raycaster raycaster;
+    (void)raycaster.render(*embree, ropt);
     bare_trace(*embree, basis, tiles, threads);
     for (int r = 0; r < args.repeats; ++r) {
       auto start = Clock::now();
-      const Framebuffer fb = raycast::render(*embree, ropt);
+      (void)raycaster.render(*embree, ropt);
       render.push_back(seconds_since(start));
       start = Clock::now();
       bare_trace(*embree, basis, tiles, threads);

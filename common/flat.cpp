@@ -2,6 +2,8 @@
 // appearance"): the triangle, not the vertex or the fragment, is what gets lit, once.
 #include "common/flat.h"
 
+#include "common/fragment_batch.h"
+
 namespace rayster::flat {
 
 // v_e, n_e and (s, t) go on as varyings; only uv is read later (for the texture).
@@ -13,6 +15,7 @@ VertexOut vertex_shader(const VertexIn& in, const Uniforms& u) {
 // the eye exactly when the triangle is front-facing (counter-clockwise). One colour: shade with
 // L, V, N at the centroid. A back face is lit with -N under two_side, else with N as it is
 // (OpenGL's default, two_side false: N then points away from the eye).
+// lecture 06: flat shading for contrast, one face normal lit once per triangle
 TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
                            const Uniforms& u) {
   const vec3 v_e0 = a.varyings.p_eye, v_e1 = b.varyings.p_eye, v_e2 = c.varyings.p_eye;
@@ -32,6 +35,24 @@ FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u) {
   out.color = modulate_texture(in.triangle.flat_color, *u.material, in.varyings.uv);
   out.n_eye = in.triangle.face_normal;
   return out;
+}
+
+// The same fragment shader over a batch (fragment_batch.h): each fragment takes its
+// triangle's colour and face normal, then the texture.
+void fragment_shader(FragmentBatch& f, const Uniforms& u) {
+  for (int i = 0; i < f.count; ++i) {
+    const TriangleOut& t = f.object->triangles[std::size_t(f.prim[i])];
+    for (int k = 0; k < 4; ++k) f.out_color[k][i] = t.flat_color[k];
+    for (int k = 0; k < 3; ++k) f.out_n[k][i] = t.face_normal[k];
+  }
+  modulate_texture(f, *u.material);
+}
+
+// Flat reads only the texture coordinates (if textured): colour and normal are per triangle.
+VaryingsRead varyings_read(const Uniforms& u) {
+  VaryingsRead read;
+  read.uv = u.material->texture != nullptr;
+  return read;
 }
 
 }  // namespace rayster::flat

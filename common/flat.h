@@ -13,5 +13,8 @@ TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexO
                            const Uniforms& u);
 // color <- the triangle's colour, modulated by the texture.
 FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u);
+// The same fragment shader over a batch of fragments (the render path), and what it reads.
+void fragment_shader(FragmentBatch& batch, const Uniforms& u);
+VaryingsRead varyings_read(const Uniforms& u);
 
 }  // namespace rayster::flat

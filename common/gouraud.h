@@ -20,5 +20,10 @@ TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexO
                            const Uniforms& u);
 // color <- the interpolated colour of the visible side, modulated by the texture.
 FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u);
+// The same vertex shader over a run of at most kVertexRun vertices, lit all at once.
+void vertex_shader(std::span<const VertexIn> in, std::span<VertexOut> out, const Uniforms& u);
+// The same fragment shader over a batch of fragments (the render path), and what it reads.
+void fragment_shader(FragmentBatch& batch, const Uniforms& u);
+VaryingsRead varyings_read(const Uniforms& u);
 
 }  // namespace rayster::gouraud

@@ -2,11 +2,15 @@
 // normals!" slide (see phong.h): the vertex shader only transforms, the fragment shader lights.
 #include "common/phong.h"
 
+#include "common/fragment_batch.h"
+#include "common/lighting_batch.h"
+
 namespace rayster::phong {
 
 // Vertex shader:
 //   attach n_e to vertex as "varying"; attach v_e to vertex as "varying"
 //   v_i <- project v to image
+// lecture 08: the Phong vertex shader (attach n_e and v_e as varyings)
 VertexOut vertex_shader(const VertexIn& in, const Uniforms& u) {
   return transform_vertex(in, u);
 }
@@ -23,6 +27,8 @@ TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexO
 //   V <- normalize(-v_e^p)        (with local_viewer; OpenGL's default viewer is at infinity,
 //                                  V = (0, 0, 1): the light model decides, as in Gouraud)
 //   color <- shade with L, V, N, k_d, k_s, n_s; then GL_MODULATE by the texture
+// lecture 07: lit at every pixel: the highlight is found wherever it falls
+// lecture 08: the Phong fragment shader
 FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u) {
   vec3 N = normalize_or_zero(in.varyings.n_eye);
   if (!in.triangle.front_facing && u.light_model->two_side) N = -N;
@@ -32,6 +38,26 @@ FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u) {
                                *u.material, in.varyings.uv);
   out.n_eye = N;
   return out;
+}
+
+// The same fragment shader over a batch (fragment_batch.h), step by step as above:
+//   N <- normalize(n_e^p), flipped on two_side back faces      (normalize_normals)
+//   color <- shade with L, V, N at v_e^p, all points at once    (lighting_batch.h)
+//   GL_MODULATE by the texture                                  (modulate_texture)
+void fragment_shader(FragmentBatch& f, const Uniforms& u) {
+  normalize_normals(f, u.light_model->two_side);
+  shade_opengl(*u.material, *u.light_model, u.lights, f.count,
+               {f.p_eye[0], f.p_eye[1], f.p_eye[2]}, {f.out_n[0], f.out_n[1], f.out_n[2]},
+               {f.out_color[0], f.out_color[1], f.out_color[2], f.out_color[3]});
+  modulate_texture(f, *u.material);
+}
+
+// Phong reads the eye-space point and normal (and the texture coordinates, if textured).
+VaryingsRead varyings_read(const Uniforms& u) {
+  VaryingsRead read;
+  read.p_eye = read.n_eye = true;
+  read.uv = u.material->texture != nullptr;
+  return read;
 }
 
 }  // namespace rayster::phong

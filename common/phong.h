@@ -16,5 +16,8 @@ TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexO
                            const Uniforms& u);
 // N <- normalize(n_e^p) (negated on a back face with two_side), lit at v_e^p, textured.
 FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u);
+// The same fragment shader over a batch of fragments (the render path), and what it reads.
+void fragment_shader(FragmentBatch& batch, const Uniforms& u);
+VaryingsRead varyings_read(const Uniforms& u);
 
 }  // namespace rayster::phong

@@ -6,6 +6,7 @@
 // the way the varyings reach the fragment shader (ray hit or rasterized triangle) differs.
 #pragma once
 
+#include <cmath>
 #include <span>
 
 #include "common/lighting.h"
@@ -17,6 +18,7 @@
 namespace rayster {
 
 // What one draw call's state gives the shaders (GLSL's uniforms, or fixed-function state).
+// lecture 08: the programmable pipeline's interface (uniforms, vertex in/out, fragment in/out)
 struct Uniforms {
   mat4 model_view{1.0f};     // object -> eye
   mat4 projection{1.0f};     // eye -> clip
@@ -69,12 +71,33 @@ TriangleOut facing_only(const VertexOut& a, const VertexOut& b, const VertexOut&
 vec4 modulate_texture(vec4 color, const Material& m, vec2 uv);
 // normalize(n), or 0 for a zero vector (a degenerate triangle, a zero mesh normal, opposite
 // normals blended to nothing): such a point is lit by emission and ambient only, never NaN.
-vec3 normalize_or_zero(vec3 n);
+inline vec3 normalize_or_zero(vec3 n) {
+  const float len2 = glm::dot(n, n);
+  return len2 > 0.0f ? n * (1.0f / std::sqrt(len2)) : vec3(0.0f);
+}
 
 // Dispatch to the program for `mode` (flat.h, gouraud.h, phong.h).
 VertexOut run_vertex_shader(ShadingMode mode, const VertexIn& in, const Uniforms& u);
 TriangleOut run_triangle_stage(ShadingMode mode, const VertexOut& a, const VertexOut& b,
                                const VertexOut& c, const Uniforms& u);
 FragmentOut run_fragment_shader(ShadingMode mode, const FragmentIn& in, const Uniforms& u);
+
+// The render path runs the same fragment shaders over a batch of fragments at once
+// (fragment_batch.h): each program has a batch form made of the same steps, written as loops
+// over the batch that the compiler vectorizes.
+struct FragmentBatch;
+struct VaryingsRead;
+// The vertex shader over a run of vertices, out[i] <- vertex_shader(in[i]): Gouraud lights the
+// whole run at once (lighting_batch.h); the others run vertex by vertex.
+inline constexpr std::size_t kVertexRun = 256;  // at most this many vertices per call
+void run_vertex_shader(ShadingMode mode, std::span<const VertexIn> in, std::span<VertexOut> out,
+                       const Uniforms& u);
+// Which varyings the program's fragment shader reads (the fragment stage interpolates those).
+VaryingsRead varyings_read(ShadingMode mode, const Uniforms& u);
+void run_fragment_shader(ShadingMode mode, FragmentBatch& batch, const Uniforms& u);
+// Batch steps the programs share: out_n <- normalize_or_zero(n_e^p), negated on back faces
+// when `flip_backs`; and GL_MODULATE of out_color by the texture at uv.
+void normalize_normals(FragmentBatch& batch, bool flip_backs);
+void modulate_texture(FragmentBatch& batch, const Material& m);
 
 }  // namespace rayster

@@ -8,6 +8,7 @@ namespace rayster {
 // through a number of transformations. The vertex shader does object -> eye -> clip; the
 // world-space copy is what the ray caster intersects (barycentrics are the same in every
 // affine space, so a hit found in world space addresses the same varyings).
+// lecture 03: the vertex stage
 ShadedObject run_vertex_stage(const Object& object, const Material& material,
                               const Uniforms& uniforms, ShadingMode mode, int threads) {
   const Mesh& mesh = object.mesh;
@@ -24,12 +25,21 @@ ShadedObject run_vertex_stage(const Object& object, const Material& material,
   constexpr std::size_t kChunk = 4096;  // vertices per task
   parallel_for_index((n + kChunk - 1) / kChunk, threads, [&](std::size_t chunk) {
     const std::size_t end = std::min(n, (chunk + 1) * kChunk);
-    for (std::size_t i = chunk * kChunk; i < end; ++i) {
-      VertexIn in{mesh.positions[i], mesh.normals[i], mesh.texcoords[i]};
-      VertexOut v = run_vertex_shader(mode, in, uniforms);
-      out.p_clip[i] = v.p_clip;
-      out.varyings[i] = v.varyings;
-      out.p_world[i] = vec3(object.model * vec4(mesh.positions[i], 1.0f));
+    VertexIn in[kVertexRun];
+    VertexOut v[kVertexRun];
+    for (std::size_t run = chunk * kChunk; run < end; run += kVertexRun) {
+      const std::size_t count = std::min(kVertexRun, end - run);
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = run + k;
+        in[k] = {mesh.positions[i], mesh.normals[i], mesh.texcoords[i]};
+      }
+      run_vertex_shader(mode, std::span(in, count), std::span(v, count), uniforms);
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = run + k;
+        out.p_clip[i] = v[k].p_clip;
+        out.varyings[i] = v[k].varyings;
+        out.p_world[i] = vec3(object.model * vec4(mesh.positions[i], 1.0f));
+      }
     }
   });
 

@@ -6,7 +6,6 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <limits>
 
 #include "common/fragment_stage.h"
 #include "raster/rasterize.h"
@@ -18,6 +17,7 @@ void draw_bin(const Frame& frame, const FrameGeometry& g, std::span<const BinEnt
               const RasterOptions& options, TileState& state) {
   const int width = frame.width(), height = frame.height();
   TriangleSetup s;
+  // lecture 04: for each triangle A (of this tile's bin, in submission order)
   for (const BinEntry& entry : entries) {
     setup_triangle(g.triangle(frame, entry), options.fill_rule, frame.options.interp, width,
                    height, s);  // stage 6
@@ -73,19 +73,9 @@ void Rasterizer::run(const Frame& frame, bool shade) {
                 std::copy_n(state.coverage + (y - tile.y0) * TileState::kSide, tile.width(),
                             coverage_.begin() + std::ptrdiff_t(std::size_t(y) * width + tile.x0));
             if (!shade) continue;
-            // The framebuffer is reused between frames: give background pixels their clear
-            // values again (Framebuffer's constructor, "Framebuffer[i, j] <- background").
-            for (int y = tile.y0; y < tile.y1; ++y)
-              for (int x = tile.x0; x < tile.x1; ++x) {
-                if (!hits_.at(x, y).background()) continue;
-                const std::size_t i = fb_.index(x, y);
-                fb_.color[i] = vec4(background, 0.0f);
-                fb_.z[i] = std::numeric_limits<float>::infinity();
-                fb_.object_id[i] = kBackground;
-                fb_.prim_id[i] = kBackground;
-                fb_.normal[i] = vec3(0.0f);
-              }
-            shade_tile(frame, hits_, tile, fb_);  // stage 11 (shared)
+            // Stage 11 (shared) writes every pixel of the tile, the background's clear values
+            // included, so the framebuffer is reused from frame to frame without clearing.
+            shade_tile(frame, hits_, tile, fb_);
           }
         });
   });

@@ -35,6 +35,7 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   alignas(64) int valid[kPacketSize];
   for (int y0 = tile.y0; y0 < tile.y1; y0 += kPacketSide) {
     for (int x0 = tile.x0; x0 < tile.x1; x0 += kPacketSide) {
+      // lecture 01: for each pixel center P_ij
       // Seed: For each pixel center P_ij (16 of them, a 4x4 block, at once)
       for (int i = 0; i < kPacketSize; ++i) {
         const int x = x0 + i % kPacketSide, y = y0 + i / kPacketSide;
@@ -63,6 +64,7 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
       // Seed: Intersect ray with each object. Select nearest intersection.
       // (Embree's BVH visits only the objects the ray can reach, and keeps the nearest hit
       // in [tnear, tfar], shrinking tfar as it goes.)
+      // lecture 01: select nearest intersection
       rtcIntersect16(valid, scene.handle(), &context, &packet);
 
       for (int i = 0; i < kPacketSize; ++i) {
@@ -75,6 +77,8 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
         hit.depth = packet.ray.tfar[i];  // t is the eye depth (the direction's scale)
         hit.object = std::int32_t(packet.hit.geomID[i]);  // geomID = objectID
         hit.prim = std::int32_t(packet.hit.primID[i]);    // primID = triangle in mesh order
+        // lecture 06: the ray caster's weights, Embree's (u, v) on the 3D triangle
+        // lecture 09: perspective-correct by nature
         hit.b1 = packet.hit.u[i];                         // Embree's u: the weight of vertex 1
         hit.b2 = packet.hit.v[i];                         // Embree's v: the weight of vertex 2
       }
@@ -95,23 +99,32 @@ HitBuffer raycast(const Frame& frame, const RaycastOptions& options) {
   return raycast(scene);
 }
 
-Framebuffer render(const EmbreeScene& scene, const RaycastOptions& options, HitBuffer* hits_out) {
+const Framebuffer& Raycaster::render(const EmbreeScene& scene, const RaycastOptions& options) {
   const Frame& frame = scene.frame();
-  HitBuffer hits(frame.width(), frame.height());
-  Framebuffer fb(frame.width(), frame.height(), frame.scene->image.background);
-  const std::vector<Tile> tiles = make_tiles(frame.width(), frame.height());
+  const int width = frame.width(), height = frame.height();
+  if (hits_.width != width || hits_.height != height) hits_ = HitBuffer(width, height);
+  if (fb_.width != width || fb_.height != height)
+    fb_ = Framebuffer(width, height, frame.scene->image.background);
+  const std::vector<Tile> tiles = make_tiles(width, height);
   std::optional<Progress> progress;
   if (options.progress) progress.emplace("raycast", tiles.size());
 
   // Seed: For each pixel center P_ij -- tile by tile, tiles in parallel. Each tile is traced,
-  // then shaded by the shared fragment stage while its hits are still in cache.
+  // then shaded by the shared fragment stage (which writes every pixel of the tile, the
+  // background's too) while its hits are still in cache.
   parallel_for_tiles(tiles, frame.options.threads, [&](const Tile& tile) {
-    trace_tile(scene, tile, hits);
-    shade_tile(frame, hits, tile, fb);
+    trace_tile(scene, tile, hits_);
+    shade_tile(frame, hits_, tile, fb_);
     if (progress) progress->add();
   });
-  if (hits_out) *hits_out = std::move(hits);
-  return fb;
+  return fb_;
+}
+
+Framebuffer render(const EmbreeScene& scene, const RaycastOptions& options, HitBuffer* hits_out) {
+  Raycaster raycaster;
+  raycaster.render(scene, options);
+  if (hits_out) *hits_out = raycaster.take_hits();
+  return raycaster.take_framebuffer();
 }
 
 Framebuffer render(const Frame& frame, const RaycastOptions& options) {

@@ -11,6 +11,8 @@
 // This file is the only place the ray caster differs from the rasterizer.
 #pragma once
 
+#include <utility>
+
 #include "common/frame.h"
 #include "common/framebuffer.h"
 #include "common/hit.h"
@@ -42,8 +44,25 @@ HitBuffer raycast(const EmbreeScene& scene);
 // Builds the Embree scene for `frame` and traces it.
 HitBuffer raycast(const Frame& frame, const RaycastOptions& options);
 
-// The full render: every tile traced, then shaded by the shared fragment stage straight away
-// (while its hits are in cache). `hits` receives the visibility buffer when not null.
+// The full render, keeping its visibility buffer and framebuffer from one frame to the next
+// (as the rasterizer does), so that repeated frames of the same size allocate nothing: every
+// tile traced, then shaded by the shared fragment stage straight away, while its hits are in
+// cache.
+class Raycaster {
+ public:
+  const Framebuffer& render(const EmbreeScene& scene, const RaycastOptions& options);
+  const HitBuffer& hits() const { return hits_; }
+  const Framebuffer& framebuffer() const { return fb_; }
+  // The buffers themselves, moved out (the next render allocates new ones).
+  HitBuffer take_hits() { return std::move(hits_); }
+  Framebuffer take_framebuffer() { return std::move(fb_); }
+
+ private:
+  HitBuffer hits_;
+  Framebuffer fb_;
+};
+
+// One render with a fresh Raycaster. `hits` receives the visibility buffer when not null.
 Framebuffer render(const EmbreeScene& scene, const RaycastOptions& options,
                    HitBuffer* hits = nullptr);
 // Builds the Embree scene for `frame` and renders it.

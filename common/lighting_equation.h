@@ -1,0 +1,118 @@
+// lighting_equation.h: one light's share of DESIGN.md's lighting equation at one point, inline
+// (lighting.h has the whole equation and what it means). Two callers run these lines:
+//
+//   lighting.cpp        one fragment at a time, every term kept (--explain, decomposition maps)
+//   lighting_batch.cpp  a batch of fragments in structure-of-arrays form, one light at a time;
+//                       everything here is branch-free per fragment, so the loop over fragments
+//                       compiles to SIMD code (libmvec's vector powf included)
+//
+// The two differ only in which powf they call (glibc's scalar or vector one, both within an
+// ulp or two), so a rendered pixel and its --explain agree to about 1e-7.
+#pragma once
+
+#include <cmath>
+
+#include "common/lighting.h"
+
+// glibc declares its vector powf variants (libmvec) only under -ffast-math; declaring them here
+// lets GCC call them from vectorized loops without changing any other floating-point rule.
+extern "C" float powf(float, float) noexcept __attribute__((__simd__("notinbranch")));
+
+namespace rayster::lighting {
+
+// x^e with 0^0 = 1, stated rather than left to the maths library. DESIGN.md: "max(n.h, 0)^s_m
+// with s_m = 0 is 1": with shininess 0 the highlight is f_i * s_m * s_i over the whole lit side,
+// and a spot exponent of 0 gives a uniform cone. Branch-free, so that it vectorizes.
+inline float pow_0_0_is_1(float x, float e) {
+  const float p = ::powf(x, e);
+  return e == 0.0f ? 1.0f : p;
+}
+
+// V: towards the viewer. A local viewer looks from the eye (the seed's V <- normalize(-v_e));
+// otherwise the viewer is at infinity on +z, OpenGL's default.
+inline vec3 viewer_direction(bool local_viewer, vec3 p_eye) {
+  return local_viewer ? glm::normalize(-p_eye) : vec3(0.0f, 0.0f, 1.0f);
+}
+
+// The material's colours as the equation names them.
+struct MaterialTerms {
+  vec3 k_a, k_d, k_s;  // a_m, d_m, s_m (rgb)
+  float n_s;           // the shininess exponent
+};
+
+inline MaterialTerms material_terms(const Material& m) {
+  return {vec3(m.ambient), vec3(m.diffuse), vec3(m.specular), m.shininess};
+}
+
+// What kind of light it is. The batch path knows it at compile time (one loop per kind), so
+// that no choice between kinds is left inside the loop over points.
+struct LightKind {
+  bool directional;  // position.w == 0
+  bool spot;         // positional with a cutoff other than 180
+};
+
+inline LightKind kind_of(const EyeLight& light) {
+  return {light.position.w == 0.0f, light.spot};
+}
+
+// One light at eye-space point p_eye with unit normal N and viewer direction V:
+//   att_i * spot_i * ( a_m a_i + max(n.VP, 0) d_m d_i + f_i max(n.h, 0)^s_m s_m s_i )
+// with every factor kept apart in the result.
+inline LightTerms light_terms(const MaterialTerms& m, const EyeLight& light, LightKind kind,
+                              vec3 p_eye, vec3 N, vec3 V) {
+  // L_j = VP: unit vector from P towards the light; r_j its distance (positional lights).
+  // Directional: position.xyz is already the unit direction (lights_to_eye), and the seed says
+  // "the attenuation and spotlight terms are ignored": att = spot = 1.
+  // (Every factor is computed and then selected, never skipped: straight-line code vectorizes.)
+  const bool directional = kind.directional;
+  // GL_POSITION is homogeneous: the light sits at xyz / w.
+  const vec3 to_light = vec3(light.position) / (directional ? 1.0f : light.position.w) - p_eye;
+  const float r = glm::length(to_light);
+  const vec3 VP = directional ? vec3(light.position) : to_light / r;
+  // 1 / (a_j + b_j r_j + c_j r_j^2)
+  const float falloff = 1.0f / (light.k0 + light.k1 * r + light.k2 * r * r);
+  const float att = directional ? 1.0f : falloff;
+  // c = (-VP) . S_j; inside the cone (c >= cos beta_j) the spot term is c^e_j, else 0.
+  // max(c, 0): cos(radians(90)) in float is -4e-8, and pow of a negative is NaN.
+  const float c = glm::dot(-VP, light.spot_direction);
+  const float cone = pow_0_0_is_1(std::max(c, 0.0f), light.spot_exponent);
+  const float inside = c >= light.cos_cutoff ? cone : 0.0f;
+  const float spot = kind.spot ? inside : 1.0f;
+
+  // H_j = normalize(L_j + V). L_j = -V (light exactly behind the viewer's line) has no half
+  // vector; take h = 0 there, so the highlight is 0 (or 1 with shininess 0, as for n.h = 0).
+  const vec3 half = VP + V;
+  const float half_len = glm::length(half);
+  const vec3 h = half_len > 0.0f ? half / half_len : vec3(0.0f);
+
+  const float n_dot_vp = glm::dot(N, VP);
+  const float n_dot_h = glm::dot(N, h);
+  // B_j (DESIGN.md's f_i): 1 on the side of the surface facing the light, else no highlight.
+  const float B = n_dot_vp > 0.0f ? 1.0f : 0.0f;
+
+  const float scale = att * spot;
+  LightTerms t;
+  t.ambient = scale * m.k_a * light.ambient;                             // k_a I_La,j
+  t.diffuse = scale * std::max(n_dot_vp, 0.0f) * m.k_d * light.diffuse;  // k_d I_Ld,j (N.L)_+
+  t.specular = scale * B * pow_0_0_is_1(std::max(n_dot_h, 0.0f), m.n_s) * m.k_s *
+               light.specular;  // B_j k_s I_Ls,j (N.H)_+^n_s
+  t.attenuation = att;
+  t.spot = spot;
+  t.n_dot_vp = n_dot_vp;
+  t.n_dot_h = n_dot_h;
+  t.vp = VP;
+  t.h = h;
+  return t;
+}
+
+// e_m + a_m * A_global: what every point gets before any light.
+inline vec3 scene_terms(const Material& m, const LightModel& model) {
+  return vec3(m.emission) + vec3(m.ambient) * vec3(model.ambient);
+}
+
+// Each channel clamped to [0, 1] (as a fixed-function framebuffer stores it); alpha is d_m's.
+inline vec4 clamp_color(vec3 sum, float alpha) {
+  return glm::clamp(vec4(sum, alpha), 0.0f, 1.0f);
+}
+
+}  // namespace rayster::lighting
