@@ -8,8 +8,9 @@
 // n_s = the exponent (DESIGN.md's other s_m, GL_SHININESS), I_La = A_global, I_La,j = a_i,
 // I_Ld,j = d_i, I_Ls,j = s_i, L_j = VP, H_j = h, B_j = f_i, spot_j = spot_i.
 //
-// The equation is written once, in light_fragment(); shade_opengl() (renders) and
-// lighting_terms() (--explain, decomposition maps) differ only in what they do with the terms.
+// One light's share is written once, in lighting_equation.h; light_fragment() adds them up for
+// one point. shade_opengl() and lighting_terms() (--explain, decomposition maps) differ only in
+// what they do with the terms; renders shade batches of points (lighting_batch.cpp).
 #include "common/lighting.h"
 
 #include <cmath>
