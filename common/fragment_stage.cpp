@@ -31,29 +31,29 @@ namespace {
 // interpolation, keeping the varyings the program reads), shaded together, then written out.
 class BatchShader {
  public:
-  BatchShader(const Frame& frame, Framebuffer& fb) : frame_(frame), fb_(fb) {}
+  BatchShader(const Frame& frame, Framebuffer& fb)
+      : frame_(frame),
+        color_(fb.color.data()),
+        z_(fb.z.data()),
+        object_id_(fb.object_id.data()),
+        prim_id_(fb.prim_id.data()),
+        normal_(fb.normal.data()) {}
   BatchShader(const BatchShader&) = delete;
   BatchShader& operator=(const BatchShader&) = delete;
 
   void add(const Hit& hit, std::uint32_t pixel) {
-    const ShadedObject& object = frame_.objects[std::size_t(hit.object)];
-    if (batch_.object != &object || batch_.full()) {
-      flush();
-      batch_.object = &object;
-      object_id_ = hit.object;
-      read_ = varyings_read(frame_.options.shading, object.uniforms);
-    }
+    if (hit.object != object_ || batch_.full()) start_batch(hit.object);
     const int i = batch_.count++;
     const std::size_t prim = std::size_t(hit.prim);
-    const uvec3& tri = object.indices(prim);
-    const Varyings& a = object.varyings[tri[0]];
-    const Varyings& b = object.varyings[tri[1]];
-    const Varyings& c = object.varyings[tri[2]];
+    const uvec3& tri = triangles_[prim];
+    const Varyings& a = varyings_[tri[0]];
+    const Varyings& b = varyings_[tri[1]];
+    const Varyings& c = varyings_[tri[2]];
     const float w0 = 1.0f - hit.b1 - hit.b2, w1 = hit.b1, w2 = hit.b2;
     batch_.pixel[i] = pixel;
     batch_.prim[i] = hit.prim;
     batch_.depth[i] = hit.depth;
-    batch_.front[i] = object.triangles[prim].front_facing ? 1 : 0;
+    batch_.front[i] = facing_[prim].front_facing ? 1 : 0;
     // fragment_inputs' interpolation, for the varyings the program reads.
     if (read_.p_eye) store(batch_.p_eye, i, blend(a.p_eye, b.p_eye, c.p_eye, w0, w1, w2));
     if (read_.n_eye) store(batch_.n_eye, i, blend(a.n_eye, b.n_eye, c.n_eye, w0, w1, w2));
@@ -65,30 +65,55 @@ class BatchShader {
 
   // Runs the fragment shader on the fragments collected so far and writes their AOVs.
   void flush() {
-    if (batch_.count == 0) return;
+    const int n = batch_.count;
+    if (n == 0) return;
     run_fragment_shader(frame_.options.shading, batch_, batch_.object->uniforms);
-    for (int i = 0; i < batch_.count; ++i) {
-      const std::size_t p = batch_.pixel[i];
-      fb_.color[p] = vec4(batch_.out_color[0][i], batch_.out_color[1][i],
-                          batch_.out_color[2][i], batch_.out_color[3][i]);
-      fb_.z[p] = batch_.depth[i];
-      fb_.object_id[p] = object_id_;
-      fb_.prim_id[p] = batch_.prim[i];
-      fb_.normal[p] = vec3(batch_.out_n[0][i], batch_.out_n[1][i], batch_.out_n[2][i]);
+    const std::uint32_t* pixel = batch_.pixel;
+    for (int i = 0; i < n; ++i) {
+      color_[pixel[i]] = vec4(batch_.out_color[0][i], batch_.out_color[1][i],
+                              batch_.out_color[2][i], batch_.out_color[3][i]);
+    }
+    for (int i = 0; i < n; ++i) {
+      normal_[pixel[i]] = vec3(batch_.out_n[0][i], batch_.out_n[1][i], batch_.out_n[2][i]);
+    }
+    for (int i = 0; i < n; ++i) {
+      z_[pixel[i]] = batch_.depth[i];
+      object_id_[pixel[i]] = object_;
+      prim_id_[pixel[i]] = batch_.prim[i];
     }
     batch_.count = 0;
   }
 
  private:
+  void start_batch(std::int32_t id) {
+    flush();
+    const ShadedObject& o = frame_.objects[std::size_t(id)];
+    object_ = id;
+    batch_.object = &o;
+    triangles_ = o.object->mesh.triangles.data();
+    varyings_ = o.varyings.data();
+    facing_ = o.triangles.data();
+    read_ = varyings_read(frame_.options.shading, o.uniforms);
+  }
+
   template <int N>
   static void store(float (&arrays)[N][kBatchSize], int i, glm::vec<N, float> value) {
     for (int k = 0; k < N; ++k) arrays[k][i] = value[k];
   }
 
   const Frame& frame_;
-  Framebuffer& fb_;
+  // The framebuffer's arrays (the AOVs).
+  vec4* color_;
+  float* z_;
+  std::int32_t* object_id_;
+  std::int32_t* prim_id_;
+  vec3* normal_;
+  // The batch and what it is of.
   FragmentBatch batch_;
-  std::int32_t object_id_ = kBackground;
+  std::int32_t object_ = kBackground;  // the objectID of the batch
+  const uvec3* triangles_ = nullptr;
+  const Varyings* varyings_ = nullptr;
+  const TriangleOut* facing_ = nullptr;
   VaryingsRead read_;
 };
 
