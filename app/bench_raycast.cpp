@@ -75,39 +75,16 @@ float basis_error(const PinholeBasis& b, const Camera& camera) {
   return worst;
 }
 
-// The bare loop: trace every pixel, store nothing.
+// The bare loop: trace every pixel in the render's packets (raycast/packets.h), store nothing.
 void bare_trace(const raycast::EmbreeScene& scene, const PinholeBasis& b,
                 const std::vector<Tile>& tiles, int threads) {
   parallel_for_tiles(tiles, threads, [&](const Tile& tile) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRayHit16 packet;
-    alignas(64) int valid[16];
-    for (int y0 = tile.y0; y0 < tile.y1; y0 += 4) {
-      for (int x0 = tile.x0; x0 < tile.x1; x0 += 4) {
-        for (int i = 0; i < 16; ++i) {
-          const int x = x0 + i % 4, y = y0 + i / 4;
-          valid[i] = x < tile.x1 && y < tile.y1 ? -1 : 0;
-          const vec3 d = b.d0 + (float(x) + 0.5f) * b.dx + (float(y) + 0.5f) * b.dy;
-          packet.ray.org_x[i] = b.origin.x;
-          packet.ray.org_y[i] = b.origin.y;
-          packet.ray.org_z[i] = b.origin.z;
-          packet.ray.dir_x[i] = d.x;
-          packet.ray.dir_y[i] = d.y;
-          packet.ray.dir_z[i] = d.z;
-          packet.ray.tnear[i] = b.tnear;
-          packet.ray.tfar[i] = b.tfar;
-          packet.ray.time[i] = 0.0f;
-          packet.ray.mask[i] = ~0u;
-          packet.ray.id[i] = unsigned(i);
-          packet.ray.flags[i] = 0;
-          packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-          packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-        }
-        rtcIntersect16(valid, scene.handle(), &context, &packet);
-      }
-    }
+    const auto ray_of = [&](int x, int y) {
+      const vec3 d = b.d0 + (float(x) + 0.5f) * b.dx + (float(y) + 0.5f) * b.dy;
+      return Ray{b.origin, d, b.tnear, b.tfar};
+    };
+    raycast::trace_packets(scene.handle(), tile, ray_of,
+                           [](int, int, const RTCRayHit16&, int) {});
   });
 }
 

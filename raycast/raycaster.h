@@ -18,6 +18,7 @@
 #include "common/hit.h"
 #include "common/tiles.h"
 #include "raycast/embree_scene.h"
+#include "raycast/packets.h"
 
 namespace rayster::raycast {
 
@@ -25,9 +26,6 @@ struct RaycastOptions {
   bool robust = false;   // --robust: RTC_SCENE_FLAG_ROBUST
   bool progress = true;  // a progress line on a terminal for renders over a second
 };
-
-// Pixels per Embree packet: 4x4 pixels traced together by rtcIntersect16.
-inline constexpr int kPacketSide = 4;
 
 // The ray the render casts for pixel (x, y): Camera::pixel_ray (through the pixel centre,
 // t = eye depth, [tnear, tfar] = [near, far]), unless one of the deliberate mistakes of
