@@ -22,6 +22,24 @@ find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
+# Optional: real OpenGL through OSMesa (Debian's libosmesa6-dev; Mesa's llvmpipe), the third
+# opinion of `rayster gl`, `rayster compare --with-gl` and `rayster bench raster` (docs/gl.md).
+# Everything else builds without it.
+option(RAYSTER_GL "Build the OpenGL (OSMesa) reference renderer when OSMesa is found" ON)
+set(RAYSTER_HAVE_GL OFF)
+if(RAYSTER_GL)
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(OSMesa IMPORTED_TARGET osmesa)
+  endif()
+  if(OSMesa_FOUND)
+    set(RAYSTER_HAVE_GL ON)
+    message(STATUS "OpenGL reference renderer: on (OSMesa ${OSMesa_VERSION})")
+  else()
+    message(STATUS "OpenGL reference renderer: off (OSMesa not found; apt-get install libosmesa6-dev)")
+  endif()
+endif()
+
 # Debian 12's OpenImageIOConfig.cmake puts /usr/include/opencv4 into the imported target's
 # include directories, and CMake refuses a target whose include directory does not exist.
 # OpenImageIO's own headers never need OpenCV, so drop that one entry instead of
@@ -54,9 +72,13 @@ add_subdirectory(common)
 add_subdirectory(raycast)
 add_subdirectory(raster)
 add_subdirectory(compare)
+if(RAYSTER_HAVE_GL)
+  add_subdirectory(gl)
+endif()
 add_subdirectory(app)
 
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+add_subdirectory(lectures)  # the `figures` target and the lecture tests (lectures/README.md)

@@ -11,6 +11,11 @@
 // SCENE is a benchmark scene name (app/bench_scenes.h) or a scene file (rendered at 1280x720);
 // without it: fill-1, fill-8, mesh-1k, mesh-100k, mesh-1m, tiny-1m.
 //
+// In a build with OpenGL, the same run also measures Mesa's llvmpipe on the same scene at the
+// same resolution, fixed-function Gouraud (`rayster bench gl`), for LP_NUM_THREADS 1 and 2,
+// each in a child process with GLIBC_TUNABLES set (app/llvmpipe_bench.h), and prints the
+// ratio of our median frame time to llvmpipe's (below 1: we are faster). --no-gl skips it.
+//
 // Measuring conditions (docs/performance.md): the Rasterizer and its buffers (bins, tile
 // scratch, HitBuffer, Framebuffer) are made once and reused by every frame; glibc's malloc is
 // told to keep freed memory (no mmap for big blocks, no trimming), as for the llvmpipe
@@ -26,12 +31,15 @@
 #include <climits>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/bench_scenes.h"
 #include "app/bench_stats.h"
 #include "app/commands.h"
+#include "app/gl_render.h"
+#include "app/llvmpipe_bench.h"
 #include "app/render_cli.h"
 #include "common/error.h"
 #include "common/frame.h"
@@ -47,6 +55,7 @@ struct BenchArgs {
   bool json = false;
   int repeats = 7;
   std::string shading = "gouraud";
+  bool no_gl = false;
 };
 
 // Samples in seconds -> min and median in milliseconds.
@@ -61,17 +70,9 @@ struct Result {
   int threads = 0;
   Stats frame, vertex, raster, visibility;
   double mtris_per_s = 0.0;  // triangles / median frame time
+  std::optional<LlvmpipeResult> llvmpipe;  // same scene, same thread count (LP_NUM_THREADS)
+  double ratio() const { return llvmpipe ? frame.median / llvmpipe->frame_ms.median : 0.0; }
 };
-
-Scene load_bench_scene(const std::string& name) {
-  const std::vector<std::string> names = bench_scene_names();
-  if (std::find(names.begin(), names.end(), name) != names.end() || !std::filesystem::exists(name))
-    return bench_scene(name);  // throws InputError for an unknown name that is not a file
-  Scene scene = load_scene(name);
-  scene.image.width = 1280;
-  scene.image.height = 720;
-  return scene;
-}
 
 void bench_scene_threads(const std::string& name, const Scene& scene, const RenderOptions& base,
                          int threads, int repeats, std::vector<Result>& out) {
@@ -119,8 +120,9 @@ void run_bench(const BenchArgs& args) {
   else
     names = {args.scene};
   std::vector<Scene> scenes;
-  for (const std::string& n : names) scenes.push_back(load_bench_scene(n));  // all errors first
+  for (const std::string& n : names) scenes.push_back(bench_scene_or_file(n));  // all errors first
 
+  const bool with_gl = have_gl() && !args.no_gl;
   // Keep freed memory in the process (see the top of this file).
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
@@ -128,25 +130,39 @@ void run_bench(const BenchArgs& args) {
   if (!args.json)
     fmt::print("rayster bench raster: {}x{}, {} shading, median and min of {} frames after a "
                "warm-up; buffers reused, malloc keeps freed memory\n\n"
-               "{:<10} {:>9} {:>7} {:>17} {:>9} {:>9} {:>11} {:>8}\n",
+               "{}"
+               "{:<10} {:>9} {:>7} {:>17} {:>9} {:>9} {:>11} {:>8} {:>17} {:>7}\n",
                scenes.front().image.width, scenes.front().image.height, args.shading, args.repeats,
+               with_gl ? fmt::format("llvmpipe: fixed-function gouraud, one child process per "
+                                     "LP_NUM_THREADS, GLIBC_TUNABLES={}\n",
+                                     kGlibcTunables)
+                       : std::string(have_gl() ? "" : "llvmpipe: not measured (built without OpenGL)\n"),
                "scene", "triangles", "threads", "frame ms med/min", "vertex", "raster",
-               "visibility", "Mtris/s");
+               "visibility", "Mtris/s", "llvmpipe med/min", "ratio");
   std::vector<Result> results;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     for (int threads : {1, 2}) {
       bench_scene_threads(names[i], scenes[i], base, threads, args.repeats, results);
-      const Result& r = results.back();
+      Result& r = results.back();
+      if (with_gl) r.llvmpipe = measure_llvmpipe(names[i], threads, args.repeats, "gouraud");
+      const std::string gl_cols =
+          r.llvmpipe ? fmt::format(" {:>8.2f} /{:>7.2f} {:>7.2f}", r.llvmpipe->frame_ms.median,
+                                   r.llvmpipe->frame_ms.min, r.ratio())
+                     : std::string();
       if (!args.json)
-        fmt::print("{:<10} {:>9} {:>7} {:>8.2f} /{:>7.2f} {:>9.2f} {:>9.2f} {:>11.2f} {:>8.1f}\n",
+        fmt::print("{:<10} {:>9} {:>7} {:>8.2f} /{:>7.2f} {:>9.2f} {:>9.2f} {:>11.2f} {:>8.1f}{}\n",
                    r.scene, r.triangles, r.threads, r.frame.median, r.frame.min, r.vertex.median,
-                   r.raster.median, r.visibility.median, r.mtris_per_s);
+                   r.raster.median, r.visibility.median, r.mtris_per_s, gl_cols);
     }
   }
   if (args.json) {
     nlohmann::json rows = nlohmann::json::array();
     auto st = [](const Stats& s) { return nlohmann::json{{"min", s.min}, {"median", s.median}}; };
-    for (const Result& r : results)
+    for (const Result& r : results) {
+      nlohmann::json gl = nullptr;
+      if (r.llvmpipe)
+        gl = {{"frame_ms", st(r.llvmpipe->frame_ms)}, {"lp_num_threads", r.llvmpipe->threads},
+              {"ratio", r.ratio()}};
       rows.push_back({{"scene", r.scene},
                       {"triangles", r.triangles},
                       {"threads", r.threads},
@@ -154,12 +170,21 @@ void run_bench(const BenchArgs& args) {
                       {"vertex_ms", st(r.vertex)},
                       {"raster_ms", st(r.raster)},
                       {"visibility_ms", st(r.visibility)},
-                      {"mtris_per_s", r.mtris_per_s}});
+                      {"mtris_per_s", r.mtris_per_s},
+                      {"llvmpipe", gl}});
+    }
     const nlohmann::json doc = {{"benchmark", "raster"},
                                 {"width", scenes.front().image.width},
                                 {"height", scenes.front().image.height},
                                 {"shading", args.shading},
                                 {"repeats", args.repeats},
+                                {"llvmpipe",
+                                 with_gl ? nlohmann::json{{"shading", "gouraud (fixed-function)"},
+                                                          {"glibc_tunables", kGlibcTunables},
+                                                          {"renderer", results.front().llvmpipe->renderer},
+                                                          {"how", "one child process per LP_NUM_THREADS "
+                                                                  "(rayster bench gl --in-process)"}}
+                                         : nlohmann::json(nullptr)},
                                 {"results", rows}};
     fmt::print("{}\n", doc.dump(2));
   }
@@ -180,6 +205,7 @@ void add_bench_raster_command(CLI::App& bench) {
   cmd->add_option("--shading", args->shading, "flat, gouraud or phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
       ->capture_default_str();
+  cmd->add_flag("--no-gl", args->no_gl, "Do not measure llvmpipe beside the rasterizer");
   cmd->callback([args] { run_bench(*args); });
 }
 

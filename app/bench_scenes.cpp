@@ -7,7 +7,9 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "common/error.h"
@@ -234,6 +236,16 @@ Scene bench_scene(const std::string& name) {
   for (const std::string& n : bench_scene_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("", "SCENE",
                    fmt::format("unknown benchmark scene \"{}\" (known: {})", name, known));
+}
+
+Scene bench_scene_or_file(const std::string& name) {
+  const std::vector<std::string> names = bench_scene_names();
+  if (std::find(names.begin(), names.end(), name) != names.end() || !std::filesystem::exists(name))
+    return bench_scene(name);  // throws InputError for an unknown name that is not a file
+  Scene scene = load_scene(name);
+  scene.image.width = kWidth;
+  scene.image.height = kHeight;
+  return scene;
 }
 
 }  // namespace rayster::app

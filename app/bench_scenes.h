@@ -20,5 +20,8 @@ namespace rayster::app {
 // unknown name (listing the known ones).
 Scene bench_scene(const std::string& name);
 std::vector<std::string> bench_scene_names();
+// A benchmark scene by name, or else a scene file rendered at 1280x720 (what every
+// `rayster bench` SCENE argument means). Throws InputError for neither.
+Scene bench_scene_or_file(const std::string& name);
 
 }  // namespace rayster::app

@@ -11,6 +11,11 @@
 //       writes DESIGN.md's channels); --scene lets the tie classes be checked against the
 //       scene's triangles (without it they follow the image-based rules).
 //   rayster compare --list-mutations
+//   rayster compare [SCENE] --out DIR --with-gl [...]
+//       scene mode with a third render by real OpenGL (app/gl_render.h, docs/gl.md): the ray
+//       caster vs rasterizer report in DIR as always, plus DIR/raycast-gl/ and DIR/raster-gl/
+//       (each classified with OpenGL's known differences, compare/gl_differences.h) and
+//       DIR/pairs.json, one summary row per pair.
 //
 // Exit code 0 when the renders agree within compare/tolerances.h, 1 when they do not, 2 for
 // bad input (nothing is rendered or written then).
@@ -21,16 +26,20 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 
 #include "app/commands.h"
+#include "app/gl_render.h"
 #include "app/render_cli.h"
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/image_io.h"
 #include "common/scene_loader.h"
 #include "compare/compare.h"
+#include "compare/gl_agreement.h"
+#include "compare/gl_differences.h"
 #include "compare/mutations.h"
 #include "compare/render_both.h"
 #include "compare/report.h"
@@ -54,6 +63,7 @@ struct CompareArgs {
   float color_scale = 0.0f;
   bool list_mutations = false;
   bool quiet = false;
+  bool with_gl = false;
 };
 
 bool is_exr(const std::string& path) {
@@ -108,6 +118,38 @@ void finish(const CompareArgs& args, const compare::CompareInput& in) {
   if (!r.agree) exit_disagree();
 }
 
+// One pair with OpenGL as b: classified with GL's tolerances, its known differences counted
+// against the standard ones, the report in `dir`. Returns the summary row.
+nlohmann::json compare_with_gl(const CompareArgs& args, const compare::CompareInput& ours,
+                               const compare::AovSet& side, const GlRender& gl,
+                               const compare::AovSet& gl_side, bool flat_differs,
+                               const std::string& dir_name) {
+  compare::CompareInput in = ours;
+  in.a = side;
+  in.b = gl_side;
+  in.mutation = nullptr;
+  const std::string dir = (fs::path(args.out) / dir_name).string();
+  prepare_output_folder(dir);
+  const compare::Tolerances tol = compare::gl_tolerances(gl.subpixel_bits);
+  const compare::CompareResult strict = compare::run_compare(in);
+  compare::CompareResult r = compare::run_compare(in, tol);
+  const compare::GlAgreement agreement = compare::gl_agreement(*side.fb, gl.fb);
+  in.known = compare::gl_known_differences(strict, r, agreement, gl.subpixel_bits, flat_differs);
+  const std::string report = compare::write_report(in, r, dir, tol);
+  if (!args.quiet) fmt::print("\n{}", compare::summary_text(in, r, report));
+  return {{"pair", dir_name},
+          {"a", side.label},
+          {"b", gl_side.label},
+          {"agree", r.agree},
+          {"mismatches", r.classes.count(compare::PixelClass::Mismatch)},
+          {"same_triangle_fraction", agreement.id_fraction()},
+          {"interior_within_1_255_fraction", agreement.within_1_fraction()},
+          {"interior_max_color_diff", agreement.max_color_diff},
+          {"color_max", r.color.stats.max},
+          {"known_differences", in.known.size()},
+          {"report", report}};
+}
+
 void run_scene_mode(const CompareArgs& args) {
   if (!args.scene.empty())
     throw InputError("", "--scene", "is for file mode (A.exr B.exr); in scene mode give the scene as the argument");
@@ -135,6 +177,16 @@ void run_scene_mode(const CompareArgs& args) {
   if (size) {
     scene.image.width = size->x;
     scene.image.height = size->y;
+  }
+  // --with-gl: the third render first, so that a build without OpenGL, or a scene GL cannot
+  // draw (too many lights), fails before anything is written.
+  if (args.with_gl && mutation)
+    throw InputError("", "--with-gl", "does not go with --mutate (a mutation changes one of our renderers)");
+  std::unique_ptr<Frame> gl_frame;
+  std::optional<GlRender> gl;
+  if (args.with_gl) {
+    gl_frame = std::make_unique<Frame>(scene, base);
+    gl = render_with_gl(*gl_frame, "--with-gl");
   }
   prepare_output_folder(args.out);
   const compare::MutatedOptions options = compare::apply(mutation, base, raster::RasterOptions{});
@@ -167,12 +219,52 @@ void run_scene_mode(const CompareArgs& args) {
   if (mutation) in.a.source += mutation->renderer == "raycast" ? fmt::format("  [mutation {}]", mutation->name) : "";
   if (mutation) in.b.source += mutation->renderer == "raster" ? fmt::format("  [mutation {}]", mutation->name) : "";
   in.geometry = pair.raycast_frame.get();
-  finish(args, in);
+  if (!gl) return finish(args, in);
+
+  // Three renders, three pairs: ours as always in --out, each of ours against OpenGL beside it.
+  write_exr(gl->fb, (fs::path(args.out) / "gl.exr").string());
+  const compare::CompareResult r = compare::run_compare(in);
+  const std::string report = compare::write_report(in, r, args.out);
+  if (!args.quiet) fmt::print("{}", compare::summary_text(in, r, report));
+  // "OpenGL (llvmpipe)": the implementation's name without its details (the report has them).
+  const compare::AovSet gl_side{fmt::format("OpenGL ({})", gl->renderer.substr(0, gl->renderer.find(" ("))),
+                                render_command("gl", scene_path, shading, w, h, cull) +
+                                    fmt::format("  [{}; {}]", gl->renderer, gl->version),
+                                &gl->fb,
+                                nullptr, nullptr, ""};
+  const bool flat_differs = base.shading == ShadingMode::Flat && compare::flat_lighting_differs(scene);
+  nlohmann::json rows = nlohmann::json::array();
+  rows.push_back({{"pair", "raycast-raster"}, {"a", in.a.label}, {"b", in.b.label}, {"agree", r.agree},
+                  {"mismatches", r.classes.count(compare::PixelClass::Mismatch)},
+                  {"color_max", r.color.stats.max}, {"report", report}});
+  rows.push_back(compare_with_gl(args, in, in.a, *gl, gl_side, flat_differs, "raycast-gl"));
+  rows.push_back(compare_with_gl(args, in, in.b, *gl, gl_side, flat_differs, "raster-gl"));
+  const nlohmann::json doc = {{"tool", "rayster compare --with-gl"}, {"scene", in.scene},
+                              {"shading", shading}, {"gl_renderer", gl->renderer},
+                              {"gl_version", gl->version}, {"pairs", rows}};
+  write_atomically((fs::path(args.out) / "pairs.json").string(), [&](const std::string& tmp) {
+    std::ofstream(tmp) << doc.dump(2) << "\n";
+  });
+  bool all = true;
+  if (!args.quiet) fmt::print("\nrayster compare --with-gl: {} ({})\n  {:<16} {:>10} {:>14} {:>12}  {}\n",
+                              in.scene, gl->renderer, "pair", "mismatches", "same triangle", "colour max", "verdict");
+  for (const nlohmann::json& row : rows) {
+    all = all && row["agree"].get<bool>();
+    if (args.quiet) continue;
+    const std::string same = row.contains("same_triangle_fraction")
+                                 ? fmt::format("{:.3f}%", row["same_triangle_fraction"].get<double>() * 100.0)
+                                 : "-";
+    fmt::print("  {:<16} {:>10} {:>14} {:>8.3g}/255  {}\n", row["pair"].get<std::string>(),
+               row["mismatches"].get<std::size_t>(), same, row["color_max"].get<double>() * 255.0,
+               row["agree"].get<bool>() ? "agree" : "DISAGREE");
+  }
+  if (!all) exit_disagree();
 }
 
 void run_file_mode(const CompareArgs& args) {
   if (!args.size.empty()) throw InputError("", "--size", "is for scene mode; in file mode the files give the size");
   if (!args.mutate.empty()) throw InputError("", "--mutate", "is for scene mode (it changes a renderer)");
+  if (args.with_gl) throw InputError("", "--with-gl", "is for scene mode (it renders the scene with OpenGL)");
   const std::string& path_a = args.inputs[0];
   const std::string& path_b = args.inputs[1];
   if (args.out.empty()) throw InputError("", "--out", "an output folder is required (--out DIR)");
@@ -260,6 +352,9 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--color-scale", args->color_scale,
                   "Draw the colour-difference heat maps linearly from 0 to this (default: log scale 1e-8 .. 1)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--with-gl", args->with_gl,
+                "Scene mode: also render with real OpenGL (OSMesa) and compare it with both "
+                "(DIR/raycast-gl/, DIR/raster-gl/, DIR/pairs.json; docs/gl.md)");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   cmd->callback([args] { run_compare_command(*args); });
 }

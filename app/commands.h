@@ -12,5 +12,8 @@ void add_raster_command(CLI::App& app);
 void add_bench_raycast_command(CLI::App& bench);
 void add_bench_raster_command(CLI::App& bench);
 void add_compare_command(CLI::App& app); void add_bench_compare_command(CLI::App& bench);
+// Only in a build with OpenGL (OSMesa; RAYSTER_HAVE_GL): `rayster gl` and `rayster bench gl`.
+void add_gl_command(CLI::App& app);
+void add_bench_gl_command(CLI::App& bench);
 
 }  // namespace rayster::app

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
   add_bench_raycast_command(*bench);
   add_bench_raster_command(*bench);
   add_compare_command(app); add_bench_compare_command(*bench);
+#ifdef RAYSTER_HAVE_GL
+  add_gl_command(app);
+  add_bench_gl_command(*bench);
+#endif
 
   if (argc == 1) {  // a bare `rayster`: show what it can do
     fmt::print("{}", app.help());

@@ -32,6 +32,14 @@ struct AovSet {
   std::string explain;              // command to explain a pixel, before " --explain X,Y"
 };
 
+// A difference between the renderers that is known and documented, by design (a GL pair,
+// gl_differences.h): what it is, why, and how many pixels it accounts for.
+struct KnownDifference {
+  std::string key;    // "vertex_snapping", "flat_provoking_vertex", ...
+  std::string what;   // one sentence for the report
+  std::size_t pixels = 0;
+};
+
 struct CompareInput {
   std::string mode;                 // "scene" or "files"
   std::string scene;                // what the scene is ("" in file mode without --scene)
@@ -42,6 +50,7 @@ struct CompareInput {
   const Mutation* mutation = nullptr;  // --mutate
   float color_scale = 0.0f;            // colour heat map full scale (0: the largest difference)
   int threads = 0;
+  std::vector<KnownDifference> known;  // by-design differences (a GL pair), shown in the report
 };
 
 // One condition of the gate.

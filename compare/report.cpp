@@ -171,6 +171,10 @@ json report_json(const CompareInput& in, const CompareResult& r, const Tolerance
       {"worst_pixels", worst},
       {"timing_ms", {{"classify", r.classify_ms}, {"color", r.color_ms}, {"core", r.classify_ms + r.color_ms},
                      {"per_pixel_and_worst", r.details_ms}, {"terms", r.terms_ms}}}};
+  json known = json::array();
+  for (const KnownDifference& k : in.known)
+    known.push_back({{"key", k.key}, {"what", k.what}, {"pixels", k.pixels}});
+  j["known_differences"] = known;
   if (in.mutation) {
     j["mutation"] = {{"name", in.mutation->name},
                      {"renderer", in.mutation->renderer},
@@ -218,6 +222,16 @@ pre{background:#eee;padding:.4em .6em;overflow-x:auto;margin:.2em 0}
         caught ? "agree" : "disagree", html_escape(in.mutation->name), html_escape(in.mutation->renderer),
         html_escape(to_string(in.mutation->expected)), caught ? "caught" : "NOT caught",
         html_escape(in.mutation->change), html_escape(r.mutation ? r.mutation->observed : ""));
+  }
+
+  if (!in.known.empty()) {
+    h += "<h2>Known differences (by design)</h2>\n<p class=\"note\">OpenGL differs from Rayster's "
+         "renderers in these documented ways (docs/gl.md); the classes below already allow for them.</p>\n"
+         "<table><tr><th>difference</th><th>pixels</th><th>what it is</th></tr>\n";
+    for (const KnownDifference& k : in.known)
+      h += fmt::format("<tr><td><code>{}</code></td><td>{}</td><td>{}</td></tr>\n", html_escape(k.key),
+                       k.pixels, html_escape(k.what));
+    h += "</table>\n";
   }
 
   // Inputs.
@@ -406,6 +420,8 @@ std::string summary_text(const CompareInput& in, const CompareResult& r, const s
   t += fmt::format("  colour difference on agreeing pixels: max {:.3g} ({:.3g}/255), RMS {:.3g}, PSNR {}\n",
                    s.max, s.max * 255.0, s.rms,
                    std::isfinite(s.psnr_db) ? fmt::format("{:.1f} dB", s.psnr_db) : "inf");
+  for (const KnownDifference& k : in.known)
+    t += fmt::format("  by design: {} ({} pixels): {}\n", k.key, k.pixels, k.what);
   t += fmt::format("  verdict: {}\n", verdict_words(r));
   for (const Check& k : r.checks)
     if (!k.pass) t += fmt::format("    failed: {} = {:.4g} (rule {})\n", k.name, k.value, k.rule);
