@@ -1,6 +1,6 @@
 // cmd_raster.cpp: `rayster raster [SCENE] -o OUT.png [--aov OUT.exr] [--shading ...]
 // [--interp perspective|affine] [--size WxH] [--threads N] [--cull none|back]
-// [--no-depth-test] [--explain X,Y [--json]] [--steps DIR [--every N]]`.
+// [--no-depth-test] [--terms OUT.exr] [--explain X,Y [--json]] [--steps DIR [--every N]]`.
 //
 // The shared work (options, scene, outputs) is app/render_cli.h's; this file adds the
 // rasterizer's own options, renders, explains or writes the steps (raster/, docs/raster.md).
@@ -12,6 +12,7 @@
 
 #include "app/commands.h"
 #include "app/render_cli.h"
+#include "app/terms_export.h"
 #include "common/error.h"
 #include "common/frame.h"
 #include "raster/explain.h"
@@ -29,6 +30,7 @@ struct RasterArgs {
   std::string steps;  // --steps DIR ("" = none)
   int every = 1;
   bool every_given = false;
+  std::string terms;  // --terms OUT.exr ("" = none)
 };
 
 void run_raster(RasterArgs& args) {
@@ -42,6 +44,7 @@ void run_raster(RasterArgs& args) {
   if (args.every_given && args.steps.empty())
     throw InputError("", "--every", "goes with --steps DIR");
   if (!args.steps.empty()) raster::check_steps(steps, scene.triangle_count());
+  if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
 
   // --threads N: every parallel loop of the frame (the shared vertex stage included) runs
   // with at most N workers.
@@ -58,12 +61,16 @@ void run_raster(RasterArgs& args) {
     else
       fmt::print("{}", raster::to_string(e, frame));
   }
-  if (!args.render.output.empty()) {
+  if (!args.render.output.empty() || !args.terms.empty()) {
     raster::Rasterizer rasterizer(options);
     const Framebuffer& fb = rasterizer.render(frame);
     RenderArgs out = args.render;
     out.quiet = quiet;
     write_outputs(out, fb);
+    if (!args.terms.empty()) {
+      write_terms_exr(frame, rasterizer.hits(), args.terms);
+      if (!quiet) fmt::print("wrote {}\n", args.terms);
+    }
   }
   if (!args.steps.empty()) {
     const raster::StepsResult r = raster::write_steps(frame, options, steps);
@@ -99,6 +106,9 @@ void add_raster_command(CLI::App& app) {
                               raster::kMaxStepFrames))
       ->each([args](const std::string&) { args->every_given = true; })
       ->capture_default_str();
+  cmd->add_option("--terms", args->terms,
+                  "Also write the lighting equation's terms (emission, global ambient, per light "
+                  "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)");
   cmd->callback([args] { run_raster(*args); });
 }
 

@@ -1,5 +1,6 @@
 // cmd_raycast.cpp: `rayster raycast [SCENE] -o OUT.png [--aov OUT.exr] [--shading ...]
-// [--size WxH] [--threads N] [--cull none|back] [--robust] [--explain X,Y [--json]]`.
+// [--size WxH] [--threads N] [--cull none|back] [--robust] [--terms OUT.exr]
+// [--warped | --explain X,Y [--json]]`.
 //
 // The shared work (options, scene, outputs) is app/render_cli.h's; this file only builds the
 // Embree scene, renders or explains, and hands the framebuffer back.
@@ -9,10 +10,13 @@
 
 #include "app/commands.h"
 #include "app/render_cli.h"
+#include "app/terms_export.h"
+#include "common/error.h"
 #include "common/frame.h"
 #include "raycast/embree_scene.h"
 #include "raycast/explain.h"
 #include "raycast/raycaster.h"
+#include "raycast/warped.h"
 
 namespace rayster::app {
 
@@ -21,11 +25,46 @@ namespace {
 struct RaycastArgs {
   RenderArgs render;
   bool robust = false;
+  std::string terms;  // --terms OUT.exr ("" = none)
+  bool warped = false;  // --warped: parallel rays in NDC (raycast/warped.h)
 };
 
+// --warped: the scene warped into NDC and cast with parallel rays (raycast/warped.h).
+void run_warped(RaycastArgs& args) {
+  // The explainer follows the slide's pinhole ray in world space; in warped space there is no
+  // such ray, so the combination is refused rather than explaining a computation that did not
+  // run (docs/raycast.md, "Warped space").
+  if (!args.render.explain.empty())
+    throw InputError("", "--explain",
+                     "cannot be combined with --warped: explain the pixel with the perspective "
+                     "caster (rayster raycast --explain X,Y) or the rasterizer (rayster raster "
+                     "--explain X,Y), which --warped agrees with");
+  const Scene scene = prepare(args.render);
+  if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
+  const Frame frame = make_frame(scene, args.render.options);
+  const raycast::WarpedScene warped(frame, raycast::render_scene_options(frame, args.robust));
+  if (!args.render.quiet)
+    fmt::print("warped into NDC: {} triangles whole, {} clipped at the near plane, {} dropped "
+               "(nearer than near), {} culled; {} pieces cast with parallel rays\n",
+               warped.triangles_kept(), warped.triangles_clipped(), warped.triangles_dropped(),
+               warped.triangles_culled(), warped.piece_count());
+  raycast::RaycastOptions options;
+  options.robust = args.robust;
+  options.progress = !args.render.quiet;
+  HitBuffer hits;
+  const Framebuffer fb = raycast::render_warped(warped, options, &hits);
+  write_outputs(args.render, fb);
+  if (!args.terms.empty()) {
+    write_terms_exr(frame, hits, args.terms);
+    if (!args.render.quiet) fmt::print("wrote {}\n", args.terms);
+  }
+}
+
 void run_raycast(RaycastArgs& args) {
+  if (args.warped) return run_warped(args);
   // Everything that can be wrong with the input is found here, before any work.
   const Scene scene = prepare(args.render);
+  if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
   const Frame frame = make_frame(scene, args.render.options);
   const raycast::EmbreeScene embree(frame, raycast::render_scene_options(frame, args.robust));
 
@@ -37,12 +76,17 @@ void run_raycast(RaycastArgs& args) {
       fmt::print("{}", raycast::to_string(e, frame));
     }
   }
-  if (!args.render.output.empty()) {
+  if (!args.render.output.empty() || !args.terms.empty()) {
     raycast::RaycastOptions options;
     options.robust = args.robust;
     options.progress = !args.render.quiet && !args.render.json;
-    const Framebuffer fb = raycast::render(embree, options);
+    HitBuffer hits;
+    const Framebuffer fb = raycast::render(embree, options, &hits);
     write_outputs(args.render, fb);
+    if (!args.terms.empty()) {
+      write_terms_exr(frame, hits, args.terms);
+      if (!args.render.quiet) fmt::print("wrote {}\n", args.terms);
+    }
   }
 }
 
@@ -58,6 +102,13 @@ void add_raycast_command(CLI::App& app) {
   cmd->add_flag("--robust", args->robust,
                 "Embree's robust mode (RTC_SCENE_FLAG_ROBUST): watertight (no ray slips through a "
                 "shared edge), 10-20% slower");
+  cmd->add_option("--terms", args->terms,
+                  "Also write the lighting equation's terms (emission, global ambient, per light "
+                  "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)");
+  cmd->add_flag("--warped", args->warped,
+                "Warp the scene into NDC (the projective transform, near-clipped before the "
+                "divide) and cast parallel rays there, one per pixel centre (seed: \"warp all of "
+                "space so that all the rays are parallel\"); cannot be combined with --explain");
   cmd->callback([args] { run_raycast(*args); });
 }
 

@@ -32,6 +32,7 @@ bool scene_has_texture(const Frame& frame) {
 
 }  // namespace
 
+// lecture 10: the terms at a hit, where each shader program evaluates them
 std::vector<vec3> hit_terms(const Frame& frame, const Hit& hit, bool with_texture) {
   const std::size_t lights = frame.lights.size();
   std::vector<vec3> out(2 + 3 * lights + (with_texture ? 1 : 0), vec3(0.0f));

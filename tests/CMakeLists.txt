@@ -2,9 +2,16 @@
 # command-line tests of the `rayster` program (bad input, exit codes).
 include(Catch)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# test_gl_*.cpp drive real OpenGL: built only with OSMesa (RAYSTER_HAVE_GL, docs/gl.md).
+if(NOT RAYSTER_HAVE_GL)
+  list(FILTER TEST_SOURCES EXCLUDE REGEX "/test_gl_[^/]*\\.cpp$")
+endif()
 add_executable(rayster_tests ${TEST_SOURCES})
 target_link_libraries(rayster_tests PRIVATE rayster_common rayster_raycast rayster_raster
                       rayster_compare Catch2::Catch2 rayster_warnings)
+if(RAYSTER_HAVE_GL)
+  target_link_libraries(rayster_tests PRIVATE rayster_gl)
+endif()
 target_compile_definitions(rayster_tests PRIVATE
   RAYSTER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   RAYSTER_BINARY="$<TARGET_FILE:rayster>")
@@ -23,3 +30,15 @@ endforeach()
 
 # The equivalence suite and the mutation catalogue (docs/compare.md).
 include(${CMAKE_CURRENT_SOURCE_DIR}/equivalence.cmake)
+# OpenGL agrees with the rasterizer on every scene (only with OSMesa).
+if(RAYSTER_HAVE_GL)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/gl_agreement.cmake)
+endif()
+
+# `rayster raycast --warped` against both renderers (tests/warped.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/warped.cmake)
+
+# Every scene file has its entry in scenes/README.md (and no entry names a missing file).
+add_test(NAME "scenes README has an entry for every scene"
+         COMMAND ${CMAKE_COMMAND} -DSCENES=${PROJECT_SOURCE_DIR}/scenes
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scenes_readme.cmake)

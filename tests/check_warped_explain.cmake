@@ -1,0 +1,22 @@
+# `rayster raycast --warped --explain X,Y` must be refused: exit code 2, one message on stderr
+# naming --explain and --warped, nothing on stdout, and no image written.
+set(png ${CMAKE_CURRENT_BINARY_DIR}/warped-explain-refused.png)
+file(REMOVE ${png})
+execute_process(COMMAND ${RAYSTER} raycast --warped --explain 10,10 -o ${png}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "expected exit code 2, got ${rc}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(NOT out STREQUAL "")
+  message(FATAL_ERROR "expected nothing on stdout, got: ${out}")
+endif()
+foreach(phrase "--explain" "--warped")
+  string(FIND "${err}" "${phrase}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "message lacks \"${phrase}\": ${err}")
+  endif()
+endforeach()
+if(EXISTS ${png})
+  message(FATAL_ERROR "an image was written although the command was refused")
+endif()
+message(STATUS "refused as expected: ${err}")
