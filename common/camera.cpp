@@ -4,6 +4,7 @@
 
 namespace rayster {
 
+// lecture 02: the projective transform
 Camera::Camera(const CameraSettings& settings, int width, int height)
     : settings_(settings), width_(width), height_(height) {
   view_ = glm::lookAt(settings.eye, settings.center, settings.up);
@@ -17,6 +18,7 @@ Camera::Camera(const CameraSettings& settings, int width, int height)
 
 // glViewport(0, 0, width, height) maps NDC x, y in [-1, 1] to [0, width] x [0, height] with
 // y up and glDepthRange(0, 1) maps z to [0, 1]; the image's rows count from the top, so y flips.
+// lecture 03: the viewport transform
 vec3 Camera::ndc_to_window(vec3 p_ndc) const {
   return {(p_ndc.x + 1.0f) * 0.5f * float(width_), (1.0f - p_ndc.y) * 0.5f * float(height_),
           (p_ndc.z + 1.0f) * 0.5f};
@@ -33,6 +35,7 @@ vec3 Camera::window_to_ndc(vec3 p_window) const {
 // y_ndc = P[1][1] y - P[2][1] (GLM indexes [column][row]); solving for x and y gives the eye-space
 // point the pixel centre sees at eye depth 1. With z = -1 that direction has component 1 along
 // the view axis, so the ray parameter t is the eye depth.
+// lecture 01: send ray from eye point (COP), C, through P_ij
 Ray Camera::ray(vec2 p_image) const {
   vec3 p_ndc = window_to_ndc(vec3(p_image, 0.0f));
   const mat4& P = projection_;

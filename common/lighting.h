@@ -35,6 +35,7 @@ struct EyeLight {
 std::vector<EyeLight> lights_to_eye(std::span<const Light> lights, const mat4& view);
 
 // One light's contribution, every factor kept apart (already multiplied by att * spot).
+// lecture 10: one light's terms kept apart (ambient, diffuse, specular, att, spot)
 struct LightTerms {
   vec3 ambient{0.0f};   // att * spot * a_m * a_i
   vec3 diffuse{0.0f};   // att * spot * max(n.VP, 0) * d_m * d_i

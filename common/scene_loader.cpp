@@ -456,6 +456,7 @@ void read_spot(const Node& n, Light& l) {
   if (auto v = n.field("spot_exponent")) l.spot_exponent = v->real_between(0.0f, 128.0f);
 }
 
+// lecture 10: a glLightfv block, field by field
 Light read_light(const Node& n) {
   n.expect_fields({"name", "position", "ambient", "diffuse", "specular", "constant_attenuation",
                    "linear_attenuation", "quadratic_attenuation", "spot_direction", "spot_cutoff",

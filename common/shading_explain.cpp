@@ -13,6 +13,7 @@ json to_json(vec2 v) { return json::array({v.x, v.y}); }
 json to_json(vec3 v) { return json::array({v.x, v.y, v.z}); }
 json to_json(vec4 v) { return json::array({v.x, v.y, v.z, v.w}); }
 
+// lecture 10: --explain prints every term of the equation for one pixel
 ShadingExplanation explain_shading(const Frame& frame, const Hit& hit) {
   const ShadedObject& object = frame.objects[std::size_t(hit.object)];
   const Uniforms& u = object.uniforms;

@@ -228,6 +228,7 @@ Mesh tessellate_cube(const CubeShape& cube) {
 // The cube's top face at y = 0: normal +y, s along +x, t toward -z (upright seen from above
 // with +z toward the viewer). Vertices (i, j) index j (d+1) + i; triangles row by row from
 // the +z edge, 2 divisions^2.
+// lecture 07: the tile's tessellation (divisions): where the vertices, and so the lit samples, are
 Mesh tessellate_plane(const PlaneShape& plane) {
   const int D = plane.divisions;
   const float half = plane.size * 0.5f;

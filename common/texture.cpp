@@ -94,6 +94,7 @@ Texture::Texture(int width, int height, std::vector<vec4> texels, std::string na
   }
 }
 
+// lecture 09: the texture lookup (GL_REPEAT, nearest or bilinear)
 vec4 Texture::sample(vec2 st, TextureFilter filter) const {
   const float s = repeat(st.x), t = repeat(st.y);
   if (filter == TextureFilter::Nearest) {

@@ -39,6 +39,7 @@ ClipVertex intersect(const ClipVertex& in, double d_in, const ClipVertex& out, d
 
 // Sutherland-Hodgman: walk the polygon's edges; keep inside vertices, and where an edge
 // crosses the plane emit the crossing point.
+// lecture 03: clipping, before the divide
 ClippedPolygon clip_triangle(const ClipTriangle& triangle, const GuardBand& band) {
   ClippedPolygon poly;
   poly.ref = triangle.ref;

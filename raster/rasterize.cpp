@@ -45,6 +45,7 @@ inline bool inside(double e, bool owns_ties) { return (e > 0.0) | ((e == 0.0) & 
 // Spans shorter than this take the scalar path (a vector block would be mostly masked off).
 constexpr int kShortSpan = 4;
 
+// lecture 04: compute depth z of A at (i, j), and the test, for every pixel in A
 template <bool kDepthTest, bool kCount>
 [[gnu::always_inline]] inline void kernel(const CornerValues& c, int lx0, int lx1, int ly0,
                                           int ly1, std::int32_t id, TileState& st) {
@@ -57,6 +58,7 @@ template <bool kDepthTest, bool kCount>
     const double r0 = step(c.e[0], dy, c.b[0]);
     const double r1 = step(c.e[1], dy, c.b[1]);
     const double r2 = step(c.e[2], dy, c.b[2]);
+    // lecture 05: z computed incrementally (one row down: + dz/dy; one pixel right: + dz/dx)
     const double rz = step(c.z, dy, c.zdy);
     float* __restrict depth = st.depth + ly * TileState::kSide;
     std::int32_t* __restrict winner = st.winner + ly * TileState::kSide;

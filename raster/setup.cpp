@@ -76,6 +76,7 @@ TriangleSetup setup_triangle(const WindowTriangle& t, FillRule rule, Interpolati
   return s;
 }
 
+// lecture 05: triangle setup: edge functions and the z plane
 void setup_triangle(const WindowTriangle& t, FillRule rule, Interpolation interp, int width,
                     int height, TriangleSetup& s) {
   s.ref = t.ref;
@@ -103,6 +104,7 @@ void setup_triangle(const WindowTriangle& t, FillRule rule, Interpolation interp
     const WindowVertex& v = t.v[k];
     z[k] = v.p_window.z;
     inv_w[k] = v.inv_w;
+    // lecture 09: the weights premultiplied by 1/w (perspective) or left as they are (affine)
     const double scale = interp == Interpolation::Perspective ? double(v.inv_w) : 1.0;
     b1[k] = double(v.weights[1]) * scale;
     b2[k] = double(v.weights[2]) * scale;

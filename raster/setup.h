@@ -51,6 +51,7 @@ struct EdgeFunction {
   // (a == 0) with the interior below it (b > 0, y grows downwards).
   bool owns_ties = false;
   double at(double px, double py) const { return a * (px - x0) + b * (py - y0); }
+  // lecture 05: the fill rule (a pixel centre exactly on an edge)
   bool inside(double e) const { return e > 0.0 || (e == 0.0 && owns_ties); }
   bool is_left() const { return a > 0.0; }
   bool is_top() const { return a == 0.0 && b > 0.0; }

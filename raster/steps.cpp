@@ -163,6 +163,7 @@ OIIO::ImageBuf thumbnail(const OIIO::ImageBuf& src, int tw, int th, OIIO::ROI fr
 
 }  // namespace
 
+// lecture 05: the z-buffer, triangle by triangle
 StepsResult write_steps(const Frame& frame, const RasterOptions& options, const StepsOptions& steps) {
   const int w = frame.width(), h = frame.height();
   std::error_code ec;

@@ -10,12 +10,15 @@ ResolveSetup resolve_setup(const TriangleSetup& s) {
 
 void TileState::clear(const Tile& t, bool clear_coverage) {
   tile = t;
+  // lecture 04: Z-buffer[i, j] <- FAR
   std::fill(std::begin(depth), std::end(depth), kDepthClear);
   std::fill(std::begin(winner), std::end(winner), -1);
   if (clear_coverage) std::fill(std::begin(coverage), std::end(coverage), std::uint16_t(0));
   drawn.clear();
 }
 
+// lecture 06: the rasterizer's weights for blending the varyings
+// lecture 09: perspective-correct (b/w) / (1/w), or affine screen-space weights
 Hit resolve_hit(const ResolveSetup& s, Interpolation interp, int x, int y) {
   const double px = x + kPixelCenter - s.ox, py = y + kPixelCenter - s.oy;
   const double inv_w = s.inv_w.v0 + s.inv_w.dx * px + s.inv_w.dy * py;

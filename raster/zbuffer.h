@@ -33,9 +33,11 @@
 
 namespace rayster::raster {
 
+// lecture 04: what FAR is
 inline constexpr float kDepthClear = 1.0f;  // glClearDepth(1.0): the far plane, the seed's FAR
 
 // GL_LESS: the seed's "if z > Z-buffer[i, j]" with z flipped.
+// lecture 04: the z-buffer test
 inline bool depth_test_passes(float fragment_depth, float stored_depth) {
   return fragment_depth < stored_depth;
 }

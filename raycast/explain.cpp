@@ -124,6 +124,7 @@ std::string indent(const std::string& text, const std::string& prefix) {
 
 }  // namespace
 
+// lecture 01: every crossing along the ray, then the nearest
 RayExplanation explain_pixel(const EmbreeScene& scene, ivec2 pixel) {
   const Frame& frame = scene.frame();
   if (pixel.x < 0 || pixel.y < 0 || pixel.x >= frame.width() || pixel.y >= frame.height()) {

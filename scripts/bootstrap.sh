@@ -19,6 +19,8 @@ packages=(
   libembree-dev libtbb-dev libglm-dev libopenimageio-dev catch2
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libfmt-dev
   fonts-dejavu-core
+  libosmesa6-dev
+  python3-matplotlib python3-openimageio
 )
 
 install_missing_packages() {

@@ -1,0 +1,185 @@
+"""Lecture 10, the OpenGL shading model: the seed's glMaterial/glLight block
+(scenes/seed_block.json) split into its terms (`--terms`), sweeps of the attenuation
+coefficients and of the spot cutoff and exponent (variants of scenes/spotlight_floor.json),
+a directional light beside a positional one (scenes/light_kinds.json) and light frames, world
+against eye (scenes/light_frames.json seen from two cameras)."""
+from __future__ import annotations
+
+import numpy as np
+
+import figlib
+from figlib import plt
+
+
+def brighten(term: np.ndarray) -> tuple[np.ndarray, float]:
+    """A term scaled so its brightest channel is 1 (dark terms stay visible), and the factor."""
+    top = float(term.max())
+    factor = 1.0 / top if top > 1e-6 else 1.0
+    return term * factor, factor
+
+
+PIXEL = (184, 96)  # where N = H for the seed's light (1, 1, 1) and the viewer at infinity
+
+
+def seed_terms(ctx) -> None:
+    t = figlib.render_terms(ctx, figlib.SCENES / "seed_block.json", "seed_terms")
+    panels = (("emission", "emission k_e"), ("global_ambient", "global ambient k_a I_La"),
+              ("light0_ambient", "light 0 ambient k_a I_La,0"),
+              ("light0_diffuse", "light 0 diffuse k_d I_Ld,0 (N.L)"),
+              ("light0_specular", "light 0 specular k_s I_Ls,0 (N.H)^50"))
+    fig, axes = plt.subplots(2, 3, figsize=(11, 7.0))
+    for ax, (key, label) in zip(axes.flat, panels):
+        shown, factor = brighten(t[key])
+        peak = t[key].max(axis=(0, 1))
+        figlib.show_image(ax, shown, f"{label}\nmax ({peak[0]:.3g}, {peak[1]:.3g}, {peak[2]:.3g}), "
+                                     f"shown x{factor:.1f}", fontsize=10)
+    total = sum(t[key] for key, _ in panels)
+    err = float(np.abs(np.clip(total, 0, 1) - t["color"]).max())
+    if err > 1e-5:
+        raise RuntimeError(f"the seed's terms do not add up to the render (off by {err})")
+    figlib.show_image(axes.flat[5], t["color"], "the sum, clamped: the render\n(shown as is)",
+                      fontsize=10)
+    fig.suptitle("scenes/seed_block.json, the seed's exact glMaterial / glLight block, term by term "
+                 "(rayster raycast --terms)", fontsize=12)
+    fig.tight_layout(h_pad=2.0)
+    ctx.save(fig, "10/seed_terms.png")
+
+    # One pixel's terms as stacked bars: the same numbers `--explain` prints.
+    h, w = t["mask"].shape
+    x, y = PIXEL  # on the sphere, in the highlight
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    bottom = np.zeros(3)
+    colors = ("tab:olive", "tab:gray", "tab:purple", "tab:green", "tab:orange")
+    for (key, label), color in zip(panels, colors):
+        value = t[key][y, x]
+        ax.bar(["R", "G", "B"], value, bottom=bottom, color=color, label=label)
+        bottom += value
+    ax.set_ylabel("contribution (0..1, before the clamp)")
+    ax.set_xlabel("colour channel")
+    ax.set_title(f"pixel ({x}, {y}): rayster raycast scenes/seed_block.json --explain {x},{y}")
+    ax.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.02, 0.5))
+    ctx.save(fig, "10/seed_pixel_terms.png")
+
+
+SPOT = figlib.SCENES / "spotlight_floor.json"
+
+
+def sweep(ctx, name: str, settings, titles, edit_light, plot) -> None:
+    """Renders one variant of spotlight_floor.json per setting, in a row, then plot(ax)."""
+    n = len(settings)
+    fig = plt.figure(figsize=(3.1 * n + 3.6, 3.4))
+    grid = fig.add_gridspec(1, n + 1, width_ratios=[1] * n + [1.25])
+    for i, (setting, title) in enumerate(zip(settings, titles)):
+        def edit(scene, s=setting):
+            edit_light(scene["lights"][0], s)
+        scene = figlib.edited_scene(ctx, SPOT, f"{name}_{i}", edit)
+        aov = figlib.render_aov(ctx, scene, f"{name}_{i}", "--size", "240x180")
+        figlib.show_image(fig.add_subplot(grid[0, i]), figlib.rgb(aov), title, fontsize=10)
+    plot(fig.add_subplot(grid[0, n]))
+    fig.tight_layout()
+    ctx.save(fig, f"10/{name}.png")
+
+
+def attenuation_sweep(ctx) -> None:
+    settings = ((1, 0, 0), (1, 0.5, 0), (1, 0, 0.25), (1, 0.5, 0.25))
+    titles = [f"a={a:g} b={b:g} c={c:g}" for a, b, c in settings]
+    titles[-1] += "\n(the seed's a0, b0, c0)"
+
+    def edit(light, s):
+        light["constant_attenuation"], light["linear_attenuation"], light["quadratic_attenuation"] = s
+        light["spot_cutoff"] = 180  # no cone: attenuation alone
+
+    def plot(ax):
+        r = np.linspace(0, 5, 200)
+        for (a, b, c), title in zip(settings, titles):
+            ax.plot(r, 1 / (a + b * r + c * r * r), label=title.split("\n")[0])
+        ax.axvline(2.6, color="black", lw=0.8, ls=":")
+        ax.text(2.65, 0.9, "floor below\nthe light", fontsize=9)
+        ax.set_xlabel("distance r to the light")
+        ax.set_ylabel("1 / (a + b r + c r^2)")
+        ax.set_title("attenuation")
+        ax.legend(fontsize=8)
+
+    sweep(ctx, "attenuation_sweep", settings, titles, edit, plot)
+
+
+def spot_sweeps(ctx) -> None:
+    cutoffs = (15, 30, 45, 60)
+
+    def edit_cutoff(light, cutoff):
+        light["spot_cutoff"], light["spot_exponent"] = cutoff, 2
+        light["linear_attenuation"], light["quadratic_attenuation"] = 0.5, 0  # a gentle falloff
+
+    def plot_cutoff(ax):
+        angle = np.linspace(0, 90, 361)
+        for cutoff in cutoffs:
+            ax.plot(angle, np.where(angle <= cutoff, np.cos(np.radians(angle)) ** 2, 0.0),
+                    label=f"cutoff {cutoff}")
+        ax.set_xlabel("angle from the spot axis (degrees)")
+        ax.set_ylabel("spot factor c^e")
+        ax.set_title("exponent 2")
+        ax.legend(fontsize=8)
+
+    sweep(ctx, "spot_cutoff_sweep", cutoffs, [f"spot_cutoff {c}, exponent 2" for c in cutoffs],
+          edit_cutoff, plot_cutoff)
+
+    exponents = (0, 2, 10, 50)
+
+    def edit_exponent(light, exponent):
+        light["spot_cutoff"], light["spot_exponent"] = 60, exponent
+        light["linear_attenuation"], light["quadratic_attenuation"] = 0.5, 0
+
+    def plot_exponent(ax):
+        angle = np.linspace(0, 90, 361)
+        for e in exponents:
+            ax.plot(angle, np.where(angle <= 60, np.cos(np.radians(angle)) ** e, 0.0),
+                    label=f"exponent {e}")
+        ax.set_xlabel("angle from the spot axis (degrees)")
+        ax.set_ylabel("spot factor c^e")
+        ax.set_title("cutoff 60")
+        ax.legend(fontsize=8)
+
+    sweep(ctx, "spot_exponent_sweep", exponents, [f"spot_exponent {e}, cutoff 60" for e in exponents],
+          edit_exponent, plot_exponent)
+
+
+def light_kinds(ctx) -> None:
+    t = figlib.render_terms(ctx, figlib.SCENES / "light_kinds.json", "light_kinds")
+    directional = t["light0_ambient"] + t["light0_diffuse"] + t["light0_specular"]
+    positional = t["light1_ambient"] + t["light1_diffuse"] + t["light1_specular"]
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.5))
+    figlib.show_image(axes[0], directional, "light 0: directional (w = 0)\nsame direction and strength everywhere")
+    figlib.show_image(axes[1], positional, "light 1: positional (w = 1)\ndirection and distance vary")
+    figlib.show_image(axes[2], t["color"], "both, with emission and ambient:\nthe render")
+    fig.suptitle("scenes/light_kinds.json: each light's terms (diffuse + specular + ambient) from "
+                 "rayster raycast --terms", fontsize=12)
+    ctx.save(fig, "10/directional_vs_positional.png")
+
+
+def light_frames(ctx) -> None:
+    base = figlib.SCENES / "light_frames.json"
+    cameras = (("camera in front", [0, 1.2, 3.2]), ("camera moved to the left", [-2.8, 1.2, 1.6]))
+    fig, axes = plt.subplots(2, 3, figsize=(11, 5.8))
+    for row, (label, eye) in enumerate(cameras):
+        def edit(scene, e=eye):
+            scene["camera"]["eye"] = e
+        scene = figlib.edited_scene(ctx, base, f"frames_{row}", edit)
+        t = figlib.render_terms(ctx, scene, f"frames_{row}")
+        world = t["light0_diffuse"] + t["light0_specular"]
+        eye_light = t["light1_diffuse"] + t["light1_specular"]
+        figlib.show_image(axes[row, 0], t["color"], f"{label}: the render", fontsize=10)
+        figlib.show_image(axes[row, 1], world, "light 0, \"frame\": \"world\"", fontsize=10)
+        figlib.show_image(axes[row, 2], eye_light, "light 1, \"frame\": \"eye\" (headlight)", fontsize=10)
+    fig.suptitle("scenes/light_frames.json from two cameras: the world light (warm) stays on the "
+                 "spout's side,\nthe eye light (cool) moves with the camera and lights whatever it sees",
+                 fontsize=12)
+    fig.tight_layout()
+    ctx.save(fig, "10/light_frames.png")
+
+
+def main(ctx) -> None:
+    seed_terms(ctx)
+    attenuation_sweep(ctx)
+    spot_sweeps(ctx)
+    light_kinds(ctx)
+    light_frames(ctx)

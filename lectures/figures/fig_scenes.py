@@ -1,0 +1,79 @@
+"""Thumbnails of every scene in scenes/, for scenes/README.md.
+
+Each scenes/*.json (globbed when this runs, so a new scene gets its thumbnail without editing
+this file) is rendered with `rayster raster` at thumbnail size into figure
+`scenes/<name>.png`, i.e. lectures/figures/scenes/<name>.png, which scenes/README.md links as
+`../lectures/figures/scenes/<name>.png`. The thumbnail keeps the scene's own aspect ratio
+(so the field of view is the scene's) and fits in 200 x 150 pixels.
+"""
+from __future__ import annotations
+
+import json
+import os
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import figlib
+
+MAX_WIDTH, MAX_HEIGHT = 200, 150
+DEFAULT_SIZE = (640, 480)  # docs/scene-format.md: the image's default width and height
+
+
+def strip_comments(text: str) -> str:
+    """Removes // and /* */ comments outside strings (scene files are JSON with comments)."""
+    out, i, n = [], 0, len(text)
+    in_string = False
+    while i < n:
+        c = text[i]
+        if in_string:
+            out.append(c)
+            if c == "\\" and i + 1 < n:
+                out.append(text[i + 1])
+                i += 1
+            elif c == '"':
+                in_string = False
+        elif c == '"':
+            in_string = True
+            out.append(c)
+        elif text.startswith("//", i):
+            while i < n and text[i] != "\n":
+                i += 1
+            continue
+        elif text.startswith("/*", i):
+            end = text.find("*/", i + 2)
+            i = n if end < 0 else end + 2
+            continue
+        else:
+            out.append(c)
+        i += 1
+    return "".join(out)
+
+
+def image_size(scene: Path) -> tuple[int, int]:
+    """The scene's image width and height (the loader's defaults when not given)."""
+    data = json.loads(strip_comments(scene.read_text()))
+    image = data.get("image", {})
+    return int(image.get("width", DEFAULT_SIZE[0])), int(image.get("height", DEFAULT_SIZE[1]))
+
+
+def thumbnail_size(width: int, height: int) -> tuple[int, int]:
+    """The largest size with the scene's aspect ratio that fits in MAX_WIDTH x MAX_HEIGHT."""
+    scale = min(MAX_WIDTH / width, MAX_HEIGHT / height)
+    return max(1, round(width * scale)), max(1, round(height * scale))
+
+
+def main(ctx: figlib.Context) -> None:
+    scenes = sorted(figlib.SCENES.glob("*.json"))
+    if not scenes:
+        raise RuntimeError(f"no scene files in {figlib.SCENES}")
+    jobs = []
+    for scene in scenes:
+        w, h = thumbnail_size(*image_size(scene))
+        jobs.append((scene, f"{w}x{h}", ctx.figure_path(f"scenes/{scene.stem}.png")))
+    # Thumbnails are tiny, so a render is mostly loading and tessellating the scene, which is
+    # serial: run one render per core at a time instead of one after the other.
+    with ThreadPoolExecutor(max_workers=max(1, os.cpu_count() or 1)) as pool:
+        futures = [pool.submit(ctx.rayster, "raster", scene, "--size", size, "--threads", "1",
+                               "-o", out, "-q") for scene, size, out in jobs]
+        for future in futures:
+            future.result()  # re-raises the first failure, naming the command

@@ -1,0 +1,177 @@
+#!/usr/bin/python3
+"""Checks on the lecture notes (lectures/NN-*.md), two modes:
+
+  check_notes.py commands --rayster BIN NOTE.md
+      Every command shown in the note runs. Convention (lectures/README.md): commands are in
+      ```sh fenced blocks, one per line (a trailing backslash continues it), each starting
+      with `rayster ` (the program on PATH), with paths relative to the repository's top
+      folder and outputs under out/. They run in order, in a temporary folder holding a copy
+      of scenes/ and an empty out/, with `rayster` replaced by BIN. Fails naming the note and
+      the line for a line that is not a rayster command and for a command that does not exit 0
+      (or, with a trailing comment `# exits N`, that does not exit N: e.g. a compare run on a
+      deliberate mistake, which exits 1 because the renders disagree).
+
+  check_notes.py markers NOTE.md ...
+      Every link from a note to a source file (../common/x.cpp, ../raster/y.h, ...) must land
+      on a file that carries the note's marker `// lecture NN:` (NN: the note's number); every
+      marker the note quotes (`// lecture NN: what`) must be in the file linked on the same
+      line; every relative link (files, figures) must exist.
+"""
+from __future__ import annotations
+
+import argparse
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+SOURCE_SUFFIXES = {".h", ".cpp", ".cmake", ".in"}
+LINK = re.compile(r"\]\(([^)\s]+)\)")
+EXPECT_EXIT = re.compile(r"#\s*exits\s+(\d+)\b")  # `rayster ... # exits 1`: that exit code is expected
+MARKER = re.compile(r"//\s*lecture (\d\d): ([^`]+?)\s*`")
+
+
+def sh_commands(note: Path):
+    """Yields (line number, command text) of every ```sh block line; raises on a bad line."""
+    in_sh, pending, start = False, "", 0
+    for number, line in enumerate(note.read_text().splitlines(), 1):
+        stripped = line.strip()
+        if stripped.startswith("```"):
+            in_sh = stripped == "```sh" if not in_sh else False
+            continue
+        if not in_sh or (not pending and (not stripped or stripped.startswith("#"))):
+            continue
+        if not pending:
+            start = number
+        pending += (" " if pending else "") + stripped.removesuffix("\\").strip()
+        if stripped.endswith("\\"):
+            continue
+        yield start, pending
+        pending = ""
+
+
+def check_commands(note: Path, rayster: Path) -> int:
+    failures, count = [], 0
+    rel = note.relative_to(REPO) if note.is_relative_to(REPO) else note
+    with tempfile.TemporaryDirectory(prefix="rayster-note-") as tmp:
+        work = Path(tmp)
+        shutil.copytree(REPO / "scenes", work / "scenes")
+        (work / "out").mkdir()
+        for line, command in sh_commands(note):
+            words = shlex.split(command, comments=True)
+            if not words:
+                continue
+            if words[0] != "rayster":
+                failures.append(f"{rel}:{line}: not a rayster command (the convention: each line of a "
+                                f"```sh block starts with `rayster `): {command}")
+                continue
+            count += 1
+            expect = EXPECT_EXIT.search(command)
+            expected = int(expect.group(1)) if expect else 0
+            try:
+                done = subprocess.run([str(rayster), *words[1:]], cwd=work, capture_output=True,
+                                      text=True, timeout=300)
+            except subprocess.TimeoutExpired:
+                failures.append(f"{rel}:{line}: `{command}` took more than 300 s")
+                continue
+            status = "ok" if done.returncode == expected else f"exit {done.returncode}"
+            print(f"{status:7} {rel}:{line}: {command}")
+            if done.returncode != expected:
+                failures.append(f"{rel}:{line}: `{command}` exited {done.returncode}, expected {expected}: "
+                                f"{done.stderr.strip()}")
+    if count == 0 and not failures:
+        failures.append(f"{rel}: no ```sh commands found (every note shows at least one)")
+    for f in failures:
+        print("FAIL:", f, file=sys.stderr)
+    print(f"{count} commands of {rel} run, {len(failures)} failures")
+    return 1 if failures else 0
+
+
+def blocks(note: Path):
+    """Yields (first line number, text) of each paragraph, list item, table row or heading
+    outside fenced code: the unit a link and the markers it names are looked up in."""
+    in_code, lines, first = False, [], 0
+    for number, line in enumerate(note.read_text().splitlines(), 1):
+        stripped = line.strip()
+        if stripped.startswith("```"):
+            in_code = not in_code
+            if lines:
+                yield first, " ".join(lines)
+            lines = []
+            continue
+        if in_code:
+            continue
+        starts_block = (not stripped or stripped.startswith(("- ", "|", "#", ">"))
+                        or re.match(r"\d+\. ", stripped))
+        if starts_block and lines:
+            yield first, " ".join(lines)
+            lines = []
+        if stripped:
+            if not lines:
+                first = number
+            lines.append(stripped)
+    if lines:
+        yield first, " ".join(lines)
+
+
+def check_markers(notes: list[Path]) -> int:
+    failures, checked, quoted = [], 0, 0
+    for note in notes:
+        rel = note.relative_to(REPO) if note.is_relative_to(REPO) else note
+        m = re.match(r"(\d\d)-", note.name)
+        number = m.group(1) if m else None
+        for line_no, text in blocks(note):
+            sources = []
+            for link in LINK.findall(text):
+                if re.match(r"[a-z]+:", link) or link.startswith("#"):
+                    continue  # a URL or an anchor in the same page
+                target = (note.parent / link.split("#")[0]).resolve()
+                if not target.exists():
+                    failures.append(f"{rel}:{line_no}: broken link {link}")
+                    continue
+                if number and target.suffix in SOURCE_SUFFIXES:
+                    checked += 1
+                    sources.append(target)
+                    if f"// lecture {number}:" not in target.read_text():
+                        failures.append(f"{rel}:{line_no}: {link} has no `// lecture {number}:` marker")
+            if not number:
+                continue  # README.md: links only
+            for marker_no, what in MARKER.findall(text):
+                quoted += 1
+                marker = f"// lecture {marker_no}: {what}"
+                if not sources:
+                    failures.append(f"{rel}:{line_no}: marker `{marker}` quoted without a link to its file "
+                                    f"in the same paragraph, list item or table row")
+                elif not any(marker in t.read_text() for t in sources):
+                    failures.append(f"{rel}:{line_no}: marker `{marker}` is in none of "
+                                    f"{', '.join(str(t.relative_to(REPO)) for t in sources)}")
+    for f in failures:
+        print("FAIL:", f, file=sys.stderr)
+    print(f"{len(notes)} notes, {checked} links to source files and {quoted} quoted markers checked, "
+          f"{len(failures)} failures")
+    return 1 if failures else 0
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="mode", required=True)
+    c = sub.add_parser("commands")
+    c.add_argument("--rayster", required=True, type=Path)
+    c.add_argument("note", type=Path)
+    m = sub.add_parser("markers")
+    m.add_argument("notes", type=Path, nargs="*")
+    args = parser.parse_args()
+    if args.mode == "commands":
+        if not args.rayster.is_file():
+            print(f"FAIL: {args.rayster}: no such program", file=sys.stderr)
+            return 1
+        return check_commands(args.note.resolve(), args.rayster.resolve())
+    return check_markers([n.resolve() for n in args.notes])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
