@@ -8,7 +8,6 @@ this file) is rendered with `rayster raster` at thumbnail size into figure
 """
 from __future__ import annotations
 
-import json
 import os
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -19,39 +18,9 @@ MAX_WIDTH, MAX_HEIGHT = 200, 150
 DEFAULT_SIZE = (640, 480)  # docs/scene-format.md: the image's default width and height
 
 
-def strip_comments(text: str) -> str:
-    """Removes // and /* */ comments outside strings (scene files are JSON with comments)."""
-    out, i, n = [], 0, len(text)
-    in_string = False
-    while i < n:
-        c = text[i]
-        if in_string:
-            out.append(c)
-            if c == "\\" and i + 1 < n:
-                out.append(text[i + 1])
-                i += 1
-            elif c == '"':
-                in_string = False
-        elif c == '"':
-            in_string = True
-            out.append(c)
-        elif text.startswith("//", i):
-            while i < n and text[i] != "\n":
-                i += 1
-            continue
-        elif text.startswith("/*", i):
-            end = text.find("*/", i + 2)
-            i = n if end < 0 else end + 2
-            continue
-        else:
-            out.append(c)
-        i += 1
-    return "".join(out)
-
-
 def image_size(scene: Path) -> tuple[int, int]:
     """The scene's image width and height (the loader's defaults when not given)."""
-    data = json.loads(strip_comments(scene.read_text()))
+    data = figlib.load_scene_json(scene)
     image = data.get("image", {})
     return int(image.get("width", DEFAULT_SIZE[0])), int(image.get("height", DEFAULT_SIZE[1]))
 
