@@ -104,11 +104,8 @@ std::string render_command(const char* renderer, const std::string& scene_path,
 }
 
 [[noreturn]] void exit_disagree() {
-  // main() maps exceptions to exit codes 1 (internal error) and 2 (bad input) only; a
-  // disagreement is neither, so leave with its own code once everything is written.
-  std::fflush(stdout);
-  std::fflush(stderr);
-  std::exit(compare::kExitDisagree);
+  // Everything is written; leave with the disagreement's own exit code (main returns it).
+  throw ExitStatus{compare::kExitDisagree};
 }
 
 void finish(const CompareArgs& args, const compare::CompareInput& in) {

@@ -5,13 +5,21 @@
 
 namespace rayster::app {
 
+// Thrown by a command that finished its work (every output written) and must leave with an
+// exit code of its own, e.g. `rayster compare`'s 1 for "the renders disagree"; main() returns
+// it. (Bad input is InputError, exit 2.)
+struct ExitStatus {
+  int code;
+};
+
 void add_info_command(CLI::App& app);
 void add_raycast_command(CLI::App& app);
 void add_raster_command(CLI::App& app);
 // `rayster bench` is the parent; each renderer adds its own benchmark under it.
 void add_bench_raycast_command(CLI::App& bench);
 void add_bench_raster_command(CLI::App& bench);
-void add_compare_command(CLI::App& app); void add_bench_compare_command(CLI::App& bench);
+void add_compare_command(CLI::App& app);
+void add_bench_compare_command(CLI::App& bench);
 // Only in a build with OpenGL (OSMesa; RAYSTER_HAVE_GL): `rayster gl` and `rayster bench gl`.
 void add_gl_command(CLI::App& app);
 void add_bench_gl_command(CLI::App& bench);

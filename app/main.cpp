@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
     // A usage error is bad input too: one line, exit 2 (`rayster CMD --help` shows the usage).
     fmt::print(stderr, "rayster: {}\n", e.what());
     return rayster::kExitBadInput;
+  } catch (const rayster::app::ExitStatus& s) {
+    return s.code;  // the command finished and chose its exit code (compare: 1 = disagree)
   } catch (const rayster::InputError& e) {
     // Bad input: one message naming file, place and problem; nothing was written.
     fmt::print(stderr, "rayster: {}\n", e.what());
