@@ -42,9 +42,9 @@ void load_light(GLenum id, const Light& l, const mat4& view) {
 }  // namespace
 
 void load_lights(const LightModel& model, std::span<const Light> lights, const mat4& view,
-                 int max_lights) {
+                 int max_lights, const std::string& scene_path) {
   if (int(lights.size()) > max_lights)
-    throw InputError("", "/lights",
+    throw InputError(scene_path, "/lights",
                      fmt::format("the scene has {} lights; OpenGL's fixed-function pipeline here has "
                                  "{} (GL_MAX_LIGHTS)",
                                  lights.size(), max_lights));

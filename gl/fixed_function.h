@@ -3,6 +3,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 
 #include "common/camera.h"
 #include "common/light.h"
@@ -22,9 +23,10 @@ void load_camera(const Camera& camera);
 // spot direction given with the view matrix loaded (frame "world") or identity (frame
 // "eye"), exactly as DESIGN.md says a scene's light is meant. Directional lights get cutoff
 // 180: OpenGL applies the spot cone to them, the seed (and DESIGN.md) do not.
-// Leaves GL_MODELVIEW current. Throws InputError when there are more lights than GL has.
+// Leaves GL_MODELVIEW current. Throws InputError naming `scene_path` when there are more
+// lights than GL has.
 void load_lights(const LightModel& model, std::span<const Light> lights, const mat4& view,
-                 int max_lights);
+                 int max_lights, const std::string& scene_path);
 
 // glMaterial for both faces (GL_FRONT_AND_BACK: the scene has one material per object).
 void load_material(const Material& m);

@@ -61,7 +61,8 @@ struct GlRenderer::State {
     const vec3 bg = frame->scene->image.background;
     glClearColor(bg.x, bg.y, bg.z, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    load_lights(frame->scene->light_model, frame->scene->lights, frame->camera.view(), info.max_lights);
+    load_lights(frame->scene->light_model, frame->scene->lights, frame->camera.view(), info.max_lights,
+                frame->scene->path);
     if (phong_mode()) {
       phong->use();
       phong->set("light_count", int(frame->scene->lights.size()));
@@ -136,7 +137,8 @@ GlRenderer::GlRenderer(const Frame& frame, ColorBuffer buffer)
   info.depth_bits = s_->context.depth_bits();
   info.subpixel_bits = s_->context.subpixel_bits();
   if (int(frame.scene->lights.size()) > info.max_lights)  // the message: fixed_function.cpp
-    load_lights(frame.scene->light_model, frame.scene->lights, frame.camera.view(), info.max_lights);
+    load_lights(frame.scene->light_model, frame.scene->lights, frame.camera.view(), info.max_lights,
+                frame.scene->path);
   std::uint32_t next = 1;  // 0: background
   for (const ShadedObject& o : frame.objects) {
     s_->first_ids.push_back(next);

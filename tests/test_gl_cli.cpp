@@ -131,6 +131,8 @@ TEST_CASE("rayster gl refuses a scene with more lights than GL has", "[gl]") {
     std::ofstream f(scenes / "nine.json");
     f << "{ \"lights\": [" << lights << "], \"objects\": [ { \"shape\": { \"type\": \"cube\" } } ] }";
   }
+  // The message names the file and the place, then the problem.
+  check_refused("gl \"" + (scenes / "nine.json") + "\" -o out.png", "nine.json: /lights:");
   check_refused("gl \"" + (scenes / "nine.json") + "\" -o out.png", "GL_MAX_LIGHTS");
 }
 
