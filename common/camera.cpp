@@ -44,6 +44,11 @@ Ray Camera::ray(vec2 p_image) const {
   return Ray{settings_.eye, d_world, settings_.near, settings_.far};
 }
 
+double Camera::eye_depth_from_window(double z_window) const {
+  const double z_ndc = 2.0 * z_window - 1.0;
+  return double(projection_[3][2]) / (z_ndc + double(projection_[2][2]));
+}
+
 vec3 Camera::project(vec3 p_world) const {
   vec4 p_clip = view_projection_ * vec4(p_world, 1.0f);
   return ndc_to_window(vec3(p_clip) / p_clip.w);

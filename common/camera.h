@@ -54,6 +54,10 @@ class Camera {
 
   vec3 world_to_eye(vec3 p_world) const { return vec3(view_ * vec4(p_world, 1.0f)); }
   float eye_depth(vec3 p_world) const { return -world_to_eye(p_world).z; }  // d = -z_eye
+  // The eye depth d a z-buffer value stands for: z_ndc = 2 z_w - 1 and, for
+  // glm::perspective, z_ndc = -P[2][2] + P[3][2] / d, so d = P[3][2] / (z_ndc + P[2][2])
+  // (GLM indexes [column][row]). In double: depth values bunch up near 1.
+  double eye_depth_from_window(double z_window) const;
   // World -> window through clip space and the perspective divide.
   vec3 project(vec3 p_world) const;
   // Window (image x, y, depth in [0, 1]) -> world.

@@ -36,12 +36,6 @@ std::vector<T> read(GLenum format, int components) {
 std::vector<vec4> read_color() { return read<vec4>(GL_RGBA, 4); }
 std::vector<float> read_depth() { return read<float>(GL_DEPTH_COMPONENT, 1); }
 
-double eye_depth_from_window(const Camera& camera, float z_window) {
-  const mat4& P = camera.projection();
-  const double z_ndc = 2.0 * double(z_window) - 1.0;
-  return double(P[3][2]) / (z_ndc + double(P[2][2]));
-}
-
 std::size_t decode_ids(const std::vector<vec4>& colors, const std::vector<std::uint32_t>& first_ids,
                        std::uint32_t end_id, Framebuffer& fb) {
   std::size_t bad = 0;

@@ -15,12 +15,8 @@ namespace rayster::gl {
 std::vector<vec4> read_color();
 // glReadPixels of the depth buffer (window z in [0, 1]), image rows.
 std::vector<float> read_depth();
-
-// Eye depth d = -z_eye from window depth z_w (glDepthRange(0, 1), GL_NEGATIVE_ONE_TO_ONE):
-// z_ndc = 2 z_w - 1 and, for glm::perspective, z_ndc = -P[2][2] + P[3][2] / d, so
-// d = P[3][2] / (z_ndc + P[2][2]) (GLM indexes [column][row]). In double: the 24-bit z_w is
-// the only rounding.
-double eye_depth_from_window(const Camera& camera, float z_window);
+// (The Z AOV is Camera::eye_depth_from_window of each depth value: glDepthRange(0, 1),
+// GL_NEGATIVE_ONE_TO_ONE, the same inversion the rasterizer's step frames use.)
 
 // The ID pass's colours back into IDs: `first_ids[i]` is object i's first global ID
 // (mesh_buffers.h's encode_id; ascending). Sets object_id and prim_id (background: -1) and

@@ -182,7 +182,7 @@ Framebuffer GlRenderer::render() {
     s_->depth_differences += depth[i] != id_depth[i];
     if (fb.object_id[i] == kBackground) continue;
     fb.color[i] = colour[i];
-    fb.z[i] = float(eye_depth_from_window(frame.camera, depth[i]));
+    fb.z[i] = float(frame.camera.eye_depth_from_window(depth[i]));
     fb.normal[i] = vec3(normal[i]);
   }
   return fb;

@@ -57,12 +57,6 @@ void check_steps(const StepsOptions& o, std::size_t triangles) {
 
 namespace {
 
-// Eye depth from window depth, inverting glm::perspective's z (docs/raster.md).
-double eye_depth_of(double z_window, double n, double f) {
-  const double z_ndc = 2.0 * z_window - 1.0;
-  return 2.0 * f * n / ((f + n) - z_ndc * (f - n));
-}
-
 OIIO::ImageBuf color_image(const Framebuffer& fb) {
   OIIO::ImageBuf image(OIIO::ImageSpec(fb.width, fb.height, 3, OIIO::TypeDesc::UINT8));
   auto* px = static_cast<std::uint8_t*>(image.localpixels());
@@ -146,11 +140,10 @@ OIIO::ImageBuf depth_image(const std::vector<float>& depth, int w, int h, const 
 
 // The scale's labels: window depth and the eye depth it stands for.
 void label_scale(OIIO::ImageBuf& image, int h, const DepthScale& s, const Camera& cam, Labeller& labels) {
-  const double n = cam.near(), f = cam.far();
   labels.draw(image, 4, h + 28,
-              fmt::format("bright: near, z {:.5f} (eye depth {:.4g})", s.lo, eye_depth_of(s.lo, n, f)), 11);
+              fmt::format("bright: near, z {:.5f} (eye depth {:.4g})", s.lo, cam.eye_depth_from_window(s.lo)), 11);
   labels.draw(image, 4, h + 42,
-              fmt::format("dark: far, z {:.5f} (eye depth {:.4g}); grey: FAR", s.hi, eye_depth_of(s.hi, n, f)),
+              fmt::format("dark: far, z {:.5f} (eye depth {:.4g}); grey: FAR", s.hi, cam.eye_depth_from_window(s.hi)),
               11);
 }
 

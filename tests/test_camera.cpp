@@ -89,3 +89,20 @@ TEST_CASE("a point on the near plane has window depth 0, on the far plane 1", "[
   CHECK(again.x == Approx(3.0f).epsilon(1e-4));
   CHECK(again.y == Approx(7.0f).epsilon(1e-4));
 }
+
+TEST_CASE("a z-buffer value turns back into the eye depth it was made from", "[camera]") {
+  CameraSettings s;  // eye at (0, 0, 5) looking down -z: eye depth = 5 - z
+  s.near = 0.5f;
+  s.far = 40.0f;
+  const Camera camera(s, 10, 10);
+  // The projection matrix is float, so its entries carry float rounding (about 1e-7, which the
+  // far plane amplifies by f / n): hence 2e-6, not double precision.
+  CHECK(camera.eye_depth_from_window(0.0) == Approx(0.5).epsilon(2e-6));   // the near plane
+  CHECK(camera.eye_depth_from_window(1.0) == Approx(40.0).epsilon(2e-6));  // the far plane
+  for (double d : {0.7, 2.0, 5.0, 13.0, 39.0}) {
+    // Window z of eye depth d, written out from glm::perspective's z row by hand.
+    const double n = 0.5, f = 40.0;
+    const double z_ndc = (f + n) / (f - n) - 2.0 * f * n / ((f - n) * d);
+    CHECK(camera.eye_depth_from_window(0.5 * z_ndc + 0.5) == Approx(d).epsilon(1e-5));
+  }
+}
