@@ -4,6 +4,8 @@
 
 #include <sys/wait.h>
 
+#include <catch2/catch.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +76,17 @@ inline int line_count(const std::string& text) {
   int n = 0;
   for (char c : text) n += c == '\n';
   return n;
+}
+
+// Bad input: exit 2, exactly one line on stderr mentioning `phrase`, nothing written.
+inline void check_refused(const std::string& args, const std::string& phrase) {
+  TempDir dir;
+  const Run r = run_rayster(dir, args);
+  INFO("rayster " << args << "\nstderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(line_count(r.err) == 1);
+  CHECK(r.err.find(phrase) != std::string::npos);
+  CHECK(files_in(dir.path) == 0);
 }
 
 }  // namespace rayster::testing

@@ -22,16 +22,6 @@ using namespace rayster::testing;
 
 const std::string kOverlap = std::string(RAYSTER_SOURCE_DIR) + "/scenes/overlap.json";
 
-void check_refused(const std::string& args, const std::string& phrase) {
-  TempDir dir;
-  const Run r = run_rayster(dir, args);
-  INFO("rayster " << args << "\nstderr: " << r.err);
-  CHECK(r.exit_code == 2);
-  CHECK(line_count(r.err) == 1);
-  CHECK(r.err.find(phrase) != std::string::npos);
-  CHECK(files_in(dir.path) == 0);
-}
-
 // Signed distance-like edge function of image point p against edge a -> b.
 double edge(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); }
 

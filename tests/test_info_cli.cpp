@@ -105,12 +105,7 @@ TEST_CASE("rayster info --vertex refuses a bad OBJECT:INDEX with one message and
            {"--vertex near_box:99999", "vertex index"},
            {"--vertex near_box", "OBJECT:INDEX"},
            {"--vertex near_box:-1", "vertex index"}}) {
-    TempDir dir;
-    const Run r = run_rayster(dir, "info " + kWarpRow + " " + args);
-    INFO(args << "\n" << r.err);
-    CHECK(r.exit_code == 2);
-    CHECK(line_count(r.err) == 1);
-    CHECK(r.err.find(phrase) != std::string::npos);
+    check_refused("info " + kWarpRow + " " + args, phrase);
   }
   TempDir dir;
   const Run r = run_rayster(dir, "info --json");

@@ -18,22 +18,7 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-
 using namespace rayster::testing;
-
-// Bad input: exit 2, exactly one line on stderr mentioning `phrase`, nothing written.
-void check_refused(const std::string& args, const std::string& phrase) {
-  TempDir dir;
-  const Run r = run_rayster(dir, args);
-  INFO("rayster " << args << "\nstderr: " << r.err);
-  CHECK(r.exit_code == 2);
-  CHECK(line_count(r.err) == 1);
-  CHECK(r.err.find(phrase) != std::string::npos);
-  CHECK(files_in(dir.path) == 0);
-}
-
-}  // namespace
 
 TEST_CASE("rayster raster writes the PNG and the AOV file", "[raster]") {
   TempDir dir;
