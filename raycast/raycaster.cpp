@@ -2,11 +2,6 @@
 // casting a ray (see raycaster.h). Everything after the Hit is common/fragment_stage.
 #include "raycast/raycaster.h"
 
-#include <optional>
-
-#include "common/fragment_stage.h"
-#include "common/progress.h"
-
 namespace rayster::raycast {
 
 Ray cast_ray(const Frame& frame, int x, int y) {
@@ -60,24 +55,8 @@ HitBuffer raycast(const Frame& frame, const RaycastOptions& options) {
 }
 
 const Framebuffer& Raycaster::render(const EmbreeScene& scene, const RaycastOptions& options) {
-  const Frame& frame = scene.frame();
-  const int width = frame.width(), height = frame.height();
-  if (hits_.width != width || hits_.height != height) hits_ = HitBuffer(width, height);
-  if (fb_.width != width || fb_.height != height)
-    fb_ = Framebuffer(width, height, frame.scene->image.background);
-  const std::vector<Tile> tiles = make_tiles(width, height);
-  std::optional<Progress> progress;
-  if (options.progress) progress.emplace("raycast", tiles.size());
-
-  // Seed: For each pixel center P_ij -- tile by tile, tiles in parallel. Each tile is traced,
-  // then shaded by the shared fragment stage (which writes every pixel of the tile, the
-  // background's too) while its hits are still in cache.
-  parallel_for_tiles(tiles, frame.options.threads, [&](const Tile& tile) {
-    trace_tile(scene, tile, hits_);
-    shade_tile(frame, hits_, tile, fb_);
-    if (progress) progress->add();
-  });
-  return fb_;
+  return render_tiles(scene.frame(), options, "raycast",
+                      [&](const Tile& tile, HitBuffer& hits) { trace_tile(scene, tile, hits); });
 }
 
 Framebuffer render(const EmbreeScene& scene, const RaycastOptions& options, HitBuffer* hits_out) {

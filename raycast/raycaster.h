@@ -13,9 +13,14 @@
 
 #include <utility>
 
+#include <optional>
+#include <vector>
+
+#include "common/fragment_stage.h"
 #include "common/frame.h"
 #include "common/framebuffer.h"
 #include "common/hit.h"
+#include "common/progress.h"
 #include "common/tiles.h"
 #include "raycast/embree_scene.h"
 #include "raycast/packets.h"
@@ -49,6 +54,11 @@ HitBuffer raycast(const Frame& frame, const RaycastOptions& options);
 class Raycaster {
  public:
   const Framebuffer& render(const EmbreeScene& scene, const RaycastOptions& options);
+  // The same loop for any way of finding a tile's hits (the warped caster uses it too):
+  // trace(tile, hits) fills the hits of `tile`; `label` names the progress line.
+  template <class Trace>
+  const Framebuffer& render_tiles(const Frame& frame, const RaycastOptions& options,
+                                  const char* label, Trace&& trace);
   const HitBuffer& hits() const { return hits_; }
   const Framebuffer& framebuffer() const { return fb_; }
   // The buffers themselves, moved out (the next render allocates new ones).
@@ -59,6 +69,28 @@ class Raycaster {
   HitBuffer hits_;
   Framebuffer fb_;
 };
+
+template <class Trace>
+const Framebuffer& Raycaster::render_tiles(const Frame& frame, const RaycastOptions& options,
+                                           const char* label, Trace&& trace) {
+  const int width = frame.width(), height = frame.height();
+  if (hits_.width != width || hits_.height != height) hits_ = HitBuffer(width, height);
+  if (fb_.width != width || fb_.height != height)
+    fb_ = Framebuffer(width, height, frame.scene->image.background);
+  const std::vector<Tile> tiles = make_tiles(width, height);
+  std::optional<Progress> progress;
+  if (options.progress) progress.emplace(label, tiles.size());
+
+  // Seed: For each pixel center P_ij -- tile by tile, tiles in parallel. Each tile is traced,
+  // then shaded by the shared fragment stage (which writes every pixel of the tile, the
+  // background's too) while its hits are still in cache.
+  parallel_for_tiles(tiles, frame.options.threads, [&](const Tile& tile) {
+    trace(tile, hits_);
+    shade_tile(frame, hits_, tile, fb_);
+    if (progress) progress->add();
+  });
+  return fb_;
+}
 
 // One render with a fresh Raycaster. `hits` receives the visibility buffer when not null.
 Framebuffer render(const EmbreeScene& scene, const RaycastOptions& options,

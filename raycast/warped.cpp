@@ -4,10 +4,6 @@
 #include <tbb/task_arena.h>
 
 #include <cassert>
-#include <optional>
-
-#include "common/fragment_stage.h"
-#include "common/progress.h"
 
 namespace rayster::raycast {
 
@@ -117,21 +113,15 @@ HitBuffer raycast_warped(const WarpedScene& scene) {
 
 Framebuffer render_warped(const WarpedScene& scene, const RaycastOptions& options,
                           HitBuffer* hits_out) {
-  const Frame& frame = scene.frame();
-  HitBuffer hits(frame.width(), frame.height());
-  Framebuffer fb(frame.width(), frame.height(), frame.scene->image.background);
-  const std::vector<Tile> tiles = make_tiles(frame.width(), frame.height());
-  std::optional<Progress> progress;
-  if (options.progress) progress.emplace("raycast --warped", tiles.size());
   // The same outer loop as raycast::render: tiles in parallel, each traced and then shaded by
   // the shared fragment stage. From the Hit on, nothing knows the rays were parallel.
-  parallel_for_tiles(tiles, frame.options.threads, [&](const Tile& tile) {
-    trace_tile_warped(scene, tile, hits);
-    shade_tile(frame, hits, tile, fb);
-    if (progress) progress->add();
-  });
-  if (hits_out) *hits_out = std::move(hits);
-  return fb;
+  Raycaster raycaster;
+  raycaster.render_tiles(scene.frame(), options, "raycast --warped",
+                         [&](const Tile& tile, HitBuffer& hits) {
+                           trace_tile_warped(scene, tile, hits);
+                         });
+  if (hits_out) *hits_out = raycaster.take_hits();
+  return raycaster.take_framebuffer();
 }
 
 }  // namespace rayster::raycast
