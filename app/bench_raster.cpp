@@ -79,7 +79,9 @@ void bench_scene_threads(const std::string& name, const Scene& scene, const Rend
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
   RenderOptions options = base;
   options.threads = threads;
-  raster::Rasterizer rasterizer;
+  raster::RasterOptions raster_options;
+  raster_options.keep_hits = false;  // what `rayster raster` does unless --terms asks for them
+  raster::Rasterizer rasterizer(raster_options);
   std::vector<double> frame, vertex, raster, visibility;
   for (int r = 0; r <= repeats; ++r) {  // r == 0: the warm-up frame, not counted
     const Clock::time_point t0 = Clock::now();

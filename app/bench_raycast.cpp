@@ -7,7 +7,7 @@
 //            every AOV into a Framebuffer kept from frame to frame; no file writes, no BVH
 //            build
 //   bare     a bare Embree loop over the same scene and rays: the same tiles and 4x4
-//            rtcIntersect16 packets, rays from a precomputed pinhole basis, nothing stored
+//            rtcIntersect16 packets, the camera's rays (Camera::pixel_ray), nothing stored
 //   ratio    bare time / render time (render throughput as a fraction of Embree's)
 // SCENE is a benchmark scene name (app/bench_scenes.h) or a scene file (rendered at
 // 1280x720); without it: default, mesh-1k, mesh-100k, mesh-1m.
@@ -42,47 +42,11 @@ struct BenchArgs {
   int repeats = 5;
 };
 
-// The same rays as Camera::pixel_ray, from a pinhole basis: the direction is affine in the
-// image point (its component along the view axis is 1), so d(x, y) = d0 + x dx + y dy.
-struct PinholeBasis {
-  vec3 origin, d0, dx, dy;
-  float tnear, tfar;
-};
-
-PinholeBasis pinhole_basis(const Camera& camera) {
-  const float w = float(camera.width()), h = float(camera.height());
-  const Ray r00 = camera.ray(vec2(0.0f, 0.0f));
-  const Ray r10 = camera.ray(vec2(w, 0.0f));
-  const Ray r01 = camera.ray(vec2(0.0f, h));
-  return {r00.origin,
-          r00.direction,
-          (r10.direction - r00.direction) / w,
-          (r01.direction - r00.direction) / h,
-          r00.tnear,
-          r00.tfar};
-}
-
-// Largest difference between the basis's directions and Camera::pixel_ray's, over a grid.
-float basis_error(const PinholeBasis& b, const Camera& camera) {
-  float worst = 0.0f;
-  for (int y = 0; y < camera.height(); y += 37) {
-    for (int x = 0; x < camera.width(); x += 41) {
-      const vec3 d = b.d0 + (float(x) + 0.5f) * b.dx + (float(y) + 0.5f) * b.dy;
-      const vec3 e = camera.pixel_ray(x, y).direction;
-      worst = std::max(worst, glm::length(d - e) / glm::length(e));
-    }
-  }
-  return worst;
-}
-
 // The bare loop: trace every pixel in the render's packets (raycast/packets.h), store nothing.
-void bare_trace(const raycast::EmbreeScene& scene, const PinholeBasis& b,
-                const std::vector<Tile>& tiles, int threads) {
+void bare_trace(const raycast::EmbreeScene& scene, const std::vector<Tile>& tiles, int threads) {
+  const Camera& camera = scene.frame().camera;
   parallel_for_tiles(tiles, threads, [&](const Tile& tile) {
-    const auto ray_of = [&](int x, int y) {
-      const vec3 d = b.d0 + (float(x) + 0.5f) * b.dx + (float(y) + 0.5f) * b.dy;
-      return Ray{b.origin, d, b.tnear, b.tfar};
-    };
+    const auto ray_of = [&](int x, int y) { return camera.pixel_ray(x, y); };
     raycast::trace_packets(scene.handle(), tile, ray_of,
                            [](int, int, const RTCRayHit16&, int) {});
   });
@@ -97,7 +61,6 @@ struct SceneResult {
   std::string name;
   std::size_t triangles = 0;
   int width = 0, height = 0;
-  float basis_error = 0.0f;
   std::vector<ThreadResult> results;
 };
 
@@ -140,23 +103,22 @@ SceneResult bench_one(const std::string& name, const BenchArgs& args) {
                                                       raycast::render_scene_options(*frame, false));
       build.push_back(embree->build_seconds());
     }
-    const PinholeBasis basis = pinhole_basis(frame->camera);
-    out.basis_error = std::max(out.basis_error, basis_error(basis, frame->camera));
     raycast::RaycastOptions ropt;
     ropt.progress = false;
+    ropt.keep_hits = false;  // what `rayster raycast` does unless --terms asks for the hits
 
     // One warm-up of each, then render and bare alternately (so drift hits both alike). The
     // render keeps its buffers from frame to frame, as an interactive renderer (and the
     // rasterizer's benchmark, and OpenGL) does.
     raycast::Raycaster raycaster;
     (void)raycaster.render(*embree, ropt);
-    bare_trace(*embree, basis, tiles, threads);
+    bare_trace(*embree, tiles, threads);
     for (int r = 0; r < args.repeats; ++r) {
       auto start = Clock::now();
       (void)raycaster.render(*embree, ropt);
       render.push_back(seconds_since(start));
       start = Clock::now();
-      bare_trace(*embree, basis, tiles, threads);
+      bare_trace(*embree, tiles, threads);
       bare.push_back(seconds_since(start));
     }
     out.results.push_back({threads, stats(vertex), stats(build), stats(render), stats(bare)});
@@ -210,7 +172,6 @@ nlohmann::json to_json(const SceneResult& s) {
           {"width", s.width},
           {"height", s.height},
           {"rays", s.width * s.height},
-          {"bare_ray_direction_error", s.basis_error},
           {"results", results}};
 }
 

@@ -62,7 +62,9 @@ void run_raster(RasterArgs& args) {
       fmt::print("{}", raster::to_string(e, frame));
   }
   if (!args.render.output.empty() || !args.terms.empty()) {
-    raster::Rasterizer rasterizer(options);
+    raster::RasterOptions render_options = options;
+    render_options.keep_hits = !args.terms.empty();  // the visibility buffer, for --terms only
+    raster::Rasterizer rasterizer(render_options);
     const Framebuffer& fb = rasterizer.render(frame);
     RenderArgs out = args.render;
     out.quiet = quiet;

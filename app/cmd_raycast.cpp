@@ -51,8 +51,9 @@ void run_warped(RaycastArgs& args) {
   raycast::RaycastOptions options;
   options.robust = args.robust;
   options.progress = !args.render.quiet;
-  HitBuffer hits;
-  const Framebuffer fb = raycast::render_warped(warped, options, &hits);
+  HitBuffer hits;  // the visibility buffer, kept only for --terms
+  const Framebuffer fb =
+      raycast::render_warped(warped, options, args.terms.empty() ? nullptr : &hits);
   write_outputs(args.render, fb);
   if (!args.terms.empty()) {
     write_terms_exr(frame, hits, args.terms);
@@ -80,8 +81,8 @@ void run_raycast(RaycastArgs& args) {
     raycast::RaycastOptions options;
     options.robust = args.robust;
     options.progress = !args.render.quiet && !args.render.json;
-    HitBuffer hits;
-    const Framebuffer fb = raycast::render(embree, options, &hits);
+    HitBuffer hits;  // the visibility buffer, kept only for --terms
+    const Framebuffer fb = raycast::render(embree, options, args.terms.empty() ? nullptr : &hits);
     write_outputs(args.render, fb);
     if (!args.terms.empty()) {
       write_terms_exr(frame, hits, args.terms);

@@ -14,6 +14,7 @@ Camera::Camera(const CameraSettings& settings, int width, int height)
   inverse_view_ = glm::inverse(view_);
   // Eye space looks down -z; in world space that is the inverse view's -z column.
   forward_ = glm::normalize(-vec3(inverse_view_[2]));
+  set_ray_basis();
 }
 
 // glViewport(0, 0, width, height) maps NDC x, y in [-1, 1] to [0, width] x [0, height] with
@@ -35,13 +36,19 @@ vec3 Camera::window_to_ndc(vec3 p_window) const {
 // y_ndc = P[1][1] y - P[2][1] (GLM indexes [column][row]); solving for x and y gives the eye-space
 // point the pixel centre sees at eye depth 1. With z = -1 that direction has component 1 along
 // the view axis, so the ray parameter t is the eye depth.
+//
+// Every step (window -> NDC, NDC -> eye, eye -> world) is affine in the image point, so the
+// camera works the direction out once, in double, as d(p) = d0 + p.x dx + p.y dy, and each ray
+// costs six multiply-adds.
 // lecture 01: send ray from eye point (COP), C, through P_ij
-Ray Camera::ray(vec2 p_image) const {
-  vec3 p_ndc = window_to_ndc(vec3(p_image, 0.0f));
-  const mat4& P = projection_;
-  vec3 d_eye{(p_ndc.x + P[2][0]) / P[0][0], (p_ndc.y + P[2][1]) / P[1][1], -1.0f};
-  vec3 d_world = mat3(inverse_view_) * d_eye;  // the view is rigid: still 1 along the axis
-  return Ray{settings_.eye, d_world, settings_.near, settings_.far};
+void Camera::set_ray_basis() {
+  const glm::dmat4 P(projection_);
+  const glm::dmat3 R(inverse_view_);  // eye -> world; the view is rigid: still 1 along the axis
+  // x_ndc = 2 p.x / width - 1 and y_ndc = 1 - 2 p.y / height (window_to_ndc).
+  const glm::dvec3 d_eye0{(P[2][0] - 1.0) / P[0][0], (P[2][1] + 1.0) / P[1][1], -1.0};
+  ray_d0_ = vec3(R * d_eye0);
+  ray_dx_ = vec3(R[0] * (2.0 / (double(width_) * P[0][0])));
+  ray_dy_ = vec3(R[1] * (-2.0 / (double(height_) * P[1][1])));
 }
 
 double Camera::eye_depth_from_window(double z_window) const {

@@ -49,7 +49,11 @@ class Camera {
   vec3 window_to_ndc(vec3 p_window) const;
 
   // The ray from the eye through image point p_image (a pixel centre is (x + 0.5, y + 0.5)).
-  Ray ray(vec2 p_image) const;
+  // Its direction is affine in p_image; camera.cpp derives it from the matrices.
+  Ray ray(vec2 p_image) const {
+    return {settings_.eye, ray_d0_ + p_image.x * ray_dx_ + p_image.y * ray_dy_, settings_.near,
+            settings_.far};
+  }
   Ray pixel_ray(int x, int y) const { return ray(vec2(x + 0.5f, y + 0.5f)); }
 
   vec3 world_to_eye(vec3 p_world) const { return vec3(view_ * vec4(p_world, 1.0f)); }
@@ -64,10 +68,13 @@ class Camera {
   vec3 unproject(vec3 p_window) const;
 
  private:
+  void set_ray_basis();
+
   CameraSettings settings_;
   int width_, height_;
   mat4 view_, projection_, view_projection_, inverse_view_;
   vec3 forward_;
+  vec3 ray_d0_, ray_dx_, ray_dy_;  // ray(p).direction = ray_d0_ + p.x ray_dx_ + p.y ray_dy_
 };
 
 // The settings, the derived axes and both matrices.

@@ -27,7 +27,7 @@ struct FragmentBatch {
   int count = 0;
 
   // Where each fragment goes and what visibility found there.
-  alignas(64) std::uint32_t pixel[kBatchSize];  // framebuffer index
+  alignas(64) std::uint32_t pixel[kBatchSize];  // where it goes (FramebufferTile::index)
   alignas(64) std::int32_t prim[kBatchSize];    // primID
   alignas(64) float depth[kBatchSize];          // eye depth (the Z AOV)
   alignas(64) std::int32_t front[kBatchSize];   // 1: the triangle faces the eye

@@ -1,8 +1,10 @@
 #include "common/fragment_stage.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "common/fragment_batch.h"
+#include "common/framebuffer_tile.h"
 
 namespace rayster {
 
@@ -31,16 +33,19 @@ namespace {
 // interpolation, keeping the varyings the program reads), shaded together, then written out.
 class BatchShader {
  public:
-  BatchShader(const Frame& frame, Framebuffer& fb)
+  static constexpr int kShortRun = 4;  // runs shorter than this are added pixel by pixel
+
+  BatchShader(const Frame& frame, FramebufferTile& out)
       : frame_(frame),
-        color_(fb.color.data()),
-        z_(fb.z.data()),
-        object_id_(fb.object_id.data()),
-        prim_id_(fb.prim_id.data()),
-        normal_(fb.normal.data()) {}
+        color_(out.color.data()),
+        z_(out.z.data()),
+        object_id_(out.object_id.data()),
+        prim_id_(out.prim_id.data()),
+        normal_(out.normal.data()) {}
   BatchShader(const BatchShader&) = delete;
   BatchShader& operator=(const BatchShader&) = delete;
 
+  // One fragment (short runs: cheaper than add_run's loops).
   void add(const Hit& hit, std::uint32_t pixel) {
     if (hit.object != object_ || batch_.full()) start_batch(hit.object);
     const int i = batch_.count++;
@@ -63,23 +68,58 @@ class BatchShader {
       store(batch_.color_back, i, blend(a.color_back, b.color_back, c.color_back, w0, w1, w2));
   }
 
+  // Adds `n` consecutive pixels from `pixel` on, all hitting the same triangle (one row of
+  // it): the triangle's three vertices are read once, and each varying the program reads is
+  // blended for the whole run in a loop the compiler vectorizes.
+  void add_run(const Hit* hits, int n, std::uint32_t pixel) {
+    if (n < kShortRun) {
+      for (int j = 0; j < n; ++j) add(hits[j], pixel + std::uint32_t(j));
+      return;
+    }
+    const std::int32_t object = hits[0].object, prim = hits[0].prim;
+    while (n > 0) {
+      if (object != object_ || batch_.full()) start_batch(object);
+      const int first = batch_.count, m = std::min(n, kBatchSize - first);
+      const uvec3& tri = triangles_[std::size_t(prim)];
+      const Varyings& a = varyings_[tri[0]];
+      const Varyings& b = varyings_[tri[1]];
+      const Varyings& c = varyings_[tri[2]];
+      const std::int32_t front = facing_[std::size_t(prim)].front_facing ? 1 : 0;
+      alignas(64) float w1[kBatchSize], w2[kBatchSize];
+      for (int j = 0; j < m; ++j) {
+        const int i = first + j;
+        batch_.pixel[i] = pixel + std::uint32_t(j);
+        batch_.prim[i] = prim;
+        batch_.depth[i] = hits[j].depth;
+        batch_.front[i] = front;
+        w1[j] = hits[j].b1;
+        w2[j] = hits[j].b2;
+      }
+      // fragment_inputs' interpolation, for the varyings the program reads.
+      if (read_.p_eye) blend_run(batch_.p_eye, first, m, a.p_eye, b.p_eye, c.p_eye, w1, w2);
+      if (read_.n_eye) blend_run(batch_.n_eye, first, m, a.n_eye, b.n_eye, c.n_eye, w1, w2);
+      if (read_.uv) blend_run(batch_.uv, first, m, a.uv, b.uv, c.uv, w1, w2);
+      if (read_.color) blend_run(batch_.color, first, m, a.color, b.color, c.color, w1, w2);
+      if (read_.color_back)
+        blend_run(batch_.color_back, first, m, a.color_back, b.color_back, c.color_back, w1, w2);
+      batch_.count += m;
+      hits += m, n -= m, pixel += std::uint32_t(m);
+    }
+  }
+
   // Runs the fragment shader on the fragments collected so far and writes their AOVs.
   void flush() {
     const int n = batch_.count;
     if (n == 0) return;
     run_fragment_shader(frame_.options.shading, batch_, batch_.object->uniforms);
-    const std::uint32_t* pixel = batch_.pixel;
-    for (int i = 0; i < n; ++i) {
-      color_[pixel[i]] = vec4(batch_.out_color[0][i], batch_.out_color[1][i],
-                              batch_.out_color[2][i], batch_.out_color[3][i]);
-    }
-    for (int i = 0; i < n; ++i) {
-      normal_[pixel[i]] = vec3(batch_.out_n[0][i], batch_.out_n[1][i], batch_.out_n[2][i]);
-    }
-    for (int i = 0; i < n; ++i) {
-      z_[pixel[i]] = batch_.depth[i];
-      object_id_[pixel[i]] = object_;
-      prim_id_[pixel[i]] = batch_.prim[i];
+    // The fragments were added in scan order, so their pixels increase; when they are a run
+    // of consecutive pixels (a row or tile covered by one object) the AOVs are written with
+    // plain contiguous stores, which the compiler vectorizes.
+    const std::uint32_t first = batch_.pixel[0];
+    if (batch_.pixel[n - 1] - first == std::uint32_t(n - 1)) {
+      write_run(n, first);
+    } else {
+      write_scattered(n);
     }
     batch_.count = 0;
   }
@@ -96,13 +136,58 @@ class BatchShader {
     read_ = varyings_read(frame_.options.shading, o.uniforms);
   }
 
+  // The shader's outputs and what visibility found, for fragment i at pixel_of(i).
+  // The shader's outputs and what visibility found, fragment i to pixel first + i.
+  void write_run(int n, std::uint32_t first) {
+    // (restrict: the tile's arrays and the batch's never overlap, so the loops vectorize.)
+    vec4* __restrict color = color_ + first;
+    vec3* __restrict normal = normal_ + first;
+    float* __restrict z = z_ + first;
+    std::int32_t* __restrict object_id = object_id_ + first;
+    std::int32_t* __restrict prim_id = prim_id_ + first;
+    const FragmentBatch& b = batch_;
+    for (int i = 0; i < n; ++i) {
+      color[i] = vec4(b.out_color[0][i], b.out_color[1][i], b.out_color[2][i], b.out_color[3][i]);
+    }
+    for (int i = 0; i < n; ++i) normal[i] = vec3(b.out_n[0][i], b.out_n[1][i], b.out_n[2][i]);
+    std::copy_n(b.depth, n, z);
+    std::fill_n(object_id, n, object_);
+    std::copy_n(b.prim, n, prim_id);
+  }
+
+  // The same, fragment i to pixel batch_.pixel[i].
+  void write_scattered(int n) {
+    const FragmentBatch& b = batch_;
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t p = b.pixel[i];
+      color_[p] = vec4(b.out_color[0][i], b.out_color[1][i], b.out_color[2][i], b.out_color[3][i]);
+      normal_[p] = vec3(b.out_n[0][i], b.out_n[1][i], b.out_n[2][i]);
+      z_[p] = b.depth[i];
+      object_id_[p] = object_;
+      prim_id_[p] = b.prim[i];
+    }
+  }
+
   template <int N>
   static void store(float (&arrays)[N][kBatchSize], int i, glm::vec<N, float> value) {
     for (int k = 0; k < N; ++k) arrays[k][i] = value[k];
   }
 
+  // blend(a, b, c, 1 - w1 - w2, w1, w2) for fragments [first, first + m), component by
+  // component.
+  template <int N>
+  static void blend_run(float (&arrays)[N][kBatchSize], int first, int m, glm::vec<N, float> a,
+                        glm::vec<N, float> b, glm::vec<N, float> c, const float* __restrict w1,
+                        const float* __restrict w2) {
+    for (int k = 0; k < N; ++k) {
+      float* __restrict out = arrays[k] + first;
+      const float ak = a[k], bk = b[k], ck = c[k];
+      for (int j = 0; j < m; ++j) out[j] = (1.0f - w1[j] - w2[j]) * ak + w1[j] * bk + w2[j] * ck;
+    }
+  }
+
   const Frame& frame_;
-  // The framebuffer's arrays (the AOVs).
+  // The tile's AOVs (indexed by FramebufferTile::index).
   vec4* color_;
   float* z_;
   std::int32_t* object_id_;
@@ -122,24 +207,36 @@ class BatchShader {
 // lecture 04: color <- shader(A, i, j), once per pixel
 void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Framebuffer& fb) {
   const vec4 background(frame.scene->image.background, 0.0f);
-  BatchShader shader(frame, fb);
+  // The tile is assembled in cache (one per thread, reused) and then stored in one go.
+  static thread_local FramebufferTile out;
+  out.reset(tile);
+  BatchShader shader(frame, out);
+  const int width = tile.width();
   for (int y = tile.y0; y < tile.y1; ++y) {
-    for (int x = tile.x0; x < tile.x1; ++x) {
-      const Hit& hit = hits.at(x, y);
-      const std::size_t i = fb.index(x, y);
+    const Hit* row = &hits.at(tile.x0, y);
+    const std::size_t row_start = out.index(tile.x0, y);
+    // The row as runs of pixels that see the same triangle (or the background).
+    for (int x = 0; x < width;) {
+      const Hit& hit = row[x];
+      int end = x + 1;
+      while (end < width && row[end].prim == hit.prim && row[end].object == hit.object) ++end;
       if (!hit.background()) {
-        shader.add(hit, std::uint32_t(i));
-        continue;
+        shader.add_run(row + x, end - x, std::uint32_t(row_start + x));
+      } else {
+        // Seed: "Framebuffer[i, j] <- <background color>", and every AOV's empty value.
+        for (std::size_t i = row_start + x; i < row_start + end; ++i) {
+          out.color[i] = background;
+          out.z[i] = std::numeric_limits<float>::infinity();
+          out.object_id[i] = kBackground;
+          out.prim_id[i] = kBackground;
+          out.normal[i] = vec3(0.0f);
+        }
       }
-      // Seed: "Framebuffer[i, j] <- <background color>", and every AOV's empty value.
-      fb.color[i] = background;
-      fb.z[i] = std::numeric_limits<float>::infinity();
-      fb.object_id[i] = kBackground;
-      fb.prim_id[i] = kBackground;
-      fb.normal[i] = vec3(0.0f);
+      x = end;
     }
   }
   shader.flush();
+  store_tile(out, fb);
 }
 
 Framebuffer shade_image(const Frame& frame, const HitBuffer& hits) {

@@ -6,6 +6,8 @@
 //   N.x N.y N.z       shading normal in eye space; background (0, 0, 0)
 #pragma once
 
+#include <tbb/cache_aligned_allocator.h>
+
 #include <cstdint>
 #include <vector>
 
@@ -13,13 +15,18 @@
 
 namespace rayster {
 
+// An AOV's pixels, row by row. Cache-line aligned, so that a tile's rows of 16 pixels are
+// whole cache lines (store_tile in framebuffer_tile.h writes them without reading them first).
+template <class T>
+using AovArray = std::vector<T, tbb::cache_aligned_allocator<T>>;
+
 struct Framebuffer {
   int width = 0, height = 0;
-  std::vector<vec4> color;
-  std::vector<float> z;
-  std::vector<std::int32_t> object_id;
-  std::vector<std::int32_t> prim_id;
-  std::vector<vec3> normal;
+  AovArray<vec4> color;
+  AovArray<float> z;
+  AovArray<std::int32_t> object_id;
+  AovArray<std::int32_t> prim_id;
+  AovArray<vec3> normal;
 
   Framebuffer() = default;
   // Cleared to the background (the seed's "Framebuffer[i, j] <- <background color>").

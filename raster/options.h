@@ -24,6 +24,7 @@ struct RasterOptions {
   bool depth_test = true;                 // false: --no-depth-test, last writer wins
   FillRule fill_rule = FillRule::TopLeft;
   bool count_coverage = false;            // also count fragments per pixel (overdraw; tests)
+  bool keep_hits = true;  // Rasterizer::render keeps the image's visibility buffer (hits())
 };
 
 std::string to_string(FillRule rule);  // "top-left", "inclusive"

@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "common/fragment_stage.h"
+#include "common/framebuffer_tile.h"
 #include "raster/rasterize.h"
 #include "raster/setup.h"
 
@@ -49,7 +50,8 @@ const Framebuffer& Rasterizer::render(const Frame& frame) {
 
 void Rasterizer::run(const Frame& frame, bool shade) {
   const int width = frame.width(), height = frame.height();
-  if (hits_.width != width || hits_.height != height) hits_ = HitBuffer(width, height);
+  const bool keep_hits = !shade || options_.keep_hits;
+  if (keep_hits && (hits_.width != width || hits_.height != height)) hits_ = HitBuffer(width, height);
   const vec3 background = frame.scene->image.background;
   if (shade && (fb_.width != width || fb_.height != height)) fb_ = Framebuffer(width, height, background);
   if (options_.count_coverage) coverage_.assign(std::size_t(width) * height, 0);
@@ -67,7 +69,11 @@ void Rasterizer::run(const Frame& frame, bool shade) {
             const Tile& tile = bins.tiles[t];
             state.clear(tile, options_.count_coverage);                // Z-buffer <- FAR
             draw_bin(frame, geometry_, bins.bin(t), options_, state);  // stages 6, 8, 9
-            resolve_tile(state, frame.options.interp, hits_);          // stage 10
+            // Stage 10 into the tile's own hits (in cache for stage 11), or straight into the
+            // image's when there is nothing to shade.
+            HitBuffer& hits = shade ? state.hits : hits_;
+            if (shade) hits.cover(tile.x0, tile.y0, tile.width(), tile.height());
+            resolve_tile(state, frame.options.interp, hits);  // stage 10
             if (options_.count_coverage)
               for (int y = tile.y0; y < tile.y1; ++y)
                 std::copy_n(state.coverage + (y - tile.y0) * TileState::kSide, tile.width(),
@@ -75,7 +81,8 @@ void Rasterizer::run(const Frame& frame, bool shade) {
             if (!shade) continue;
             // Stage 11 (shared) writes every pixel of the tile, the background's clear values
             // included, so the framebuffer is reused from frame to frame without clearing.
-            shade_tile(frame, hits_, tile, fb_);
+            shade_tile(frame, hits, tile, fb_);
+            if (keep_hits) store_hits(hits, hits_);
           }
         });
   });
@@ -88,7 +95,9 @@ HitBuffer rasterize(const Frame& frame, const RasterOptions& options) {
 }
 
 Framebuffer render(const Frame& frame, const RasterOptions& options, HitBuffer* hits) {
-  Rasterizer r(options);
+  RasterOptions o = options;
+  o.keep_hits = hits != nullptr;
+  Rasterizer r(o);
   Framebuffer fb = r.render(frame);
   if (hits) *hits = r.hits();
   return fb;

@@ -40,7 +40,8 @@ class Rasterizer {
 
   // Stages 2-10: the visibility buffer (one Hit per pixel).
   const HitBuffer& rasterize(const Frame& frame);
-  // Stages 2-12: the shaded framebuffer with every AOV; hits() holds the visibility buffer.
+  // Stages 2-12: the shaded framebuffer with every AOV; hits() holds the visibility buffer
+  // (with options().keep_hits).
   const Framebuffer& render(const Frame& frame);
 
   const RasterOptions& options() const { return options_; }

@@ -62,6 +62,7 @@ struct TileState {
   alignas(64) std::int32_t winner[kPixels];  // index into `drawn`; -1: background
   alignas(64) std::uint16_t coverage[kPixels];  // fragments per pixel (RasterOptions::count_coverage)
   std::vector<ResolveSetup> drawn;            // in submission order
+  HitBuffer hits;  // stage 10's output for the tile, when it is shaded straight away
   int local_index(int x, int y) const { return (y - tile.y0) * kSide + (x - tile.x0); }
 
   // The seed's first loop: Z-buffer[i, j] <- FAR (the framebuffer is cleared when shaded).

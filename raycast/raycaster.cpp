@@ -4,14 +4,6 @@
 
 namespace rayster::raycast {
 
-Ray cast_ray(const Frame& frame, int x, int y) {
-  const Mutations& mutations = frame.options.mutations;
-  Ray ray = mutations.pixel_corner_rays ? frame.camera.ray(vec2(float(x), float(y)))
-                                        : frame.camera.pixel_ray(x, y);
-  if (mutations.no_near_clip) ray.tnear = 0.0f;
-  return ray;
-}
-
 void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   const Frame& frame = scene.frame();
   // lecture 01: for each pixel center P_ij
@@ -60,8 +52,10 @@ const Framebuffer& Raycaster::render(const EmbreeScene& scene, const RaycastOpti
 }
 
 Framebuffer render(const EmbreeScene& scene, const RaycastOptions& options, HitBuffer* hits_out) {
+  RaycastOptions o = options;
+  o.keep_hits = hits_out != nullptr;
   Raycaster raycaster;
-  raycaster.render(scene, options);
+  raycaster.render(scene, o);
   if (hits_out) *hits_out = raycaster.take_hits();
   return raycaster.take_framebuffer();
 }

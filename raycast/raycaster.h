@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/fragment_stage.h"
+#include "common/framebuffer_tile.h"
 #include "common/frame.h"
 #include "common/framebuffer.h"
 #include "common/hit.h"
@@ -28,14 +29,21 @@
 namespace rayster::raycast {
 
 struct RaycastOptions {
-  bool robust = false;   // --robust: RTC_SCENE_FLAG_ROBUST
-  bool progress = true;  // a progress line on a terminal for renders over a second
+  bool robust = false;     // --robust: RTC_SCENE_FLAG_ROBUST
+  bool progress = true;    // a progress line on a terminal for renders over a second
+  bool keep_hits = true;   // Raycaster::render keeps the image's visibility buffer (hits())
 };
 
 // The ray the render casts for pixel (x, y): Camera::pixel_ray (through the pixel centre,
 // t = eye depth, [tnear, tfar] = [near, far]), unless one of the deliberate mistakes of
 // frame.options.mutations (docs/compare.md) is switched on.
-Ray cast_ray(const Frame& frame, int x, int y);
+inline Ray cast_ray(const Frame& frame, int x, int y) {
+  const Mutations& mutations = frame.options.mutations;
+  Ray ray = mutations.pixel_corner_rays ? frame.camera.ray(vec2(float(x), float(y)))
+                                        : frame.camera.pixel_ray(x, y);
+  if (mutations.no_near_clip) ray.tnear = 0.0f;
+  return ray;
+}
 
 // Finds the visible surface at every pixel of `tile` and writes it into `hits` (an image-sized
 // buffer): 4x4 packets through rtcIntersect16. A pixel's hit depends only on its packet, never
@@ -49,8 +57,9 @@ HitBuffer raycast(const Frame& frame, const RaycastOptions& options);
 
 // The full render, keeping its visibility buffer and framebuffer from one frame to the next
 // (as the rasterizer does), so that repeated frames of the same size allocate nothing: every
-// tile traced, then shaded by the shared fragment stage straight away, while its hits are in
-// cache.
+// tile traced into a tile-sized buffer, then shaded by the shared fragment stage straight away,
+// while its hits are in cache. With options.keep_hits the tile's hits are also stored in the
+// image's visibility buffer, hits().
 class Raycaster {
  public:
   const Framebuffer& render(const EmbreeScene& scene, const RaycastOptions& options);
@@ -74,7 +83,8 @@ template <class Trace>
 const Framebuffer& Raycaster::render_tiles(const Frame& frame, const RaycastOptions& options,
                                            const char* label, Trace&& trace) {
   const int width = frame.width(), height = frame.height();
-  if (hits_.width != width || hits_.height != height) hits_ = HitBuffer(width, height);
+  if (options.keep_hits && (hits_.width != width || hits_.height != height))
+    hits_ = HitBuffer(width, height);
   if (fb_.width != width || fb_.height != height)
     fb_ = Framebuffer(width, height, frame.scene->image.background);
   const std::vector<Tile> tiles = make_tiles(width, height);
@@ -85,8 +95,11 @@ const Framebuffer& Raycaster::render_tiles(const Frame& frame, const RaycastOpti
   // then shaded by the shared fragment stage (which writes every pixel of the tile, the
   // background's too) while its hits are still in cache.
   parallel_for_tiles(tiles, frame.options.threads, [&](const Tile& tile) {
-    trace(tile, hits_);
-    shade_tile(frame, hits_, tile, fb_);
+    static thread_local HitBuffer tile_hits;  // one per thread, reused
+    tile_hits.cover(tile.x0, tile.y0, tile.width(), tile.height());
+    trace(tile, tile_hits);
+    shade_tile(frame, tile_hits, tile, fb_);
+    if (options.keep_hits) store_hits(tile_hits, hits_);
     if (progress) progress->add();
   });
   return fb_;

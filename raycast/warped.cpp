@@ -115,8 +115,10 @@ Framebuffer render_warped(const WarpedScene& scene, const RaycastOptions& option
                           HitBuffer* hits_out) {
   // The same outer loop as raycast::render: tiles in parallel, each traced and then shaded by
   // the shared fragment stage. From the Hit on, nothing knows the rays were parallel.
+  RaycastOptions o = options;
+  o.keep_hits = hits_out != nullptr;
   Raycaster raycaster;
-  raycaster.render_tiles(scene.frame(), options, "raycast --warped",
+  raycaster.render_tiles(scene.frame(), o, "raycast --warped",
                          [&](const Tile& tile, HitBuffer& hits) {
                            trace_tile_warped(scene, tile, hits);
                          });

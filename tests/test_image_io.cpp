@@ -119,7 +119,7 @@ TEST_CASE("IDs stored as 'all bits set' or negative read back as the background"
   }
   REQUIRE(image.write((dir / "ids.exr").string()));
   const Framebuffer fb = read_exr((dir / "ids.exr").string());
-  CHECK(fb.object_id == std::vector<std::int32_t>{-1, -1, 7});
-  CHECK(fb.prim_id == std::vector<std::int32_t>{-1, -1, 7});
+  CHECK(fb.object_id == AovArray<std::int32_t>{-1, -1, 7});
+  CHECK(fb.prim_id == AovArray<std::int32_t>{-1, -1, 7});
   fs::remove_all(dir);
 }

@@ -35,7 +35,7 @@ bool same_hits(const HitBuffer& a, const HitBuffer& b) {
 }
 
 template <class T>
-bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+bool same_bytes(const AovArray<T>& a, const AovArray<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 

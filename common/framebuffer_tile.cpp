@@ -1,0 +1,77 @@
+#include "common/framebuffer_tile.h"
+
+#include <algorithm>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+namespace rayster {
+
+namespace {
+
+// memcpy, except that the 16-byte-aligned middle of `dst` is written with streaming stores
+// (MOVNTPS: no read-for-ownership, the line goes to memory through a write-combining buffer).
+void stream_copy(void* dst, const void* src, std::size_t bytes) {
+#if defined(__SSE2__)
+  auto* d = static_cast<char*>(dst);
+  const auto* s = static_cast<const char*>(src);
+  const std::size_t misalign = reinterpret_cast<std::uintptr_t>(d) & 15u;
+  const std::size_t head = std::min(bytes, misalign ? 16 - misalign : 0);
+  std::memcpy(d, s, head);
+  d += head, s += head, bytes -= head;
+  for (; bytes >= 16; bytes -= 16, d += 16, s += 16) {
+    _mm_stream_ps(reinterpret_cast<float*>(d), _mm_loadu_ps(reinterpret_cast<const float*>(s)));
+  }
+  std::memcpy(d, s, bytes);
+#else
+  std::memcpy(dst, src, bytes);
+#endif
+}
+
+// Rows of w pixels of `from` (packed) to rows of the image-wide array `to`, from (x0, y0) on.
+template <class T>
+void store_rows(const T* from, const Tile& t, T* to, int width) {
+  const std::size_t w = std::size_t(t.width());
+  for (int y = t.y0; y < t.y1; ++y) {
+    stream_copy(to + std::size_t(y) * std::size_t(width) + std::size_t(t.x0),
+                from + std::size_t(y - t.y0) * w, w * sizeof(T));
+  }
+}
+
+#if defined(__SSE2__)
+void fence_streaming_stores() { _mm_sfence(); }  // they are weakly ordered: publish them
+#else
+void fence_streaming_stores() {}
+#endif
+
+}  // namespace
+
+void FramebufferTile::reset(const Tile& t) {
+  tile = t;
+  const std::size_t n = std::size_t(t.width()) * std::size_t(t.height());
+  if (color.size() >= n) return;
+  color.resize(n);
+  z.resize(n);
+  object_id.resize(n);
+  prim_id.resize(n);
+  normal.resize(n);
+}
+
+void store_tile(const FramebufferTile& t, Framebuffer& fb) {
+  store_rows(t.color.data(), t.tile, fb.color.data(), fb.width);
+  store_rows(t.z.data(), t.tile, fb.z.data(), fb.width);
+  store_rows(t.object_id.data(), t.tile, fb.object_id.data(), fb.width);
+  store_rows(t.prim_id.data(), t.tile, fb.prim_id.data(), fb.width);
+  store_rows(t.normal.data(), t.tile, fb.normal.data(), fb.width);
+  fence_streaming_stores();
+}
+
+void store_hits(const HitBuffer& from, HitBuffer& to) {
+  const Tile t{from.x0, from.y0, from.x0 + from.width, from.y0 + from.height};
+  store_rows(from.hits.data(), t, to.hits.data(), to.width);
+  fence_streaming_stores();
+}
+
+}  // namespace rayster

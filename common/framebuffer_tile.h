@@ -1,0 +1,45 @@
+// framebuffer_tile.h: one tile's AOVs, assembled in cache and then written to the framebuffer
+// in one go (and a tile's hits to the image's visibility buffer, the same way).
+//
+// The fragment stage writes its pixels in the order it shades them (one object's fragments at
+// a time), which is scattered across the tile's rows. Into the image-sized framebuffer that
+// would mean a cache miss per row per AOV, each first reading a line that is about to be
+// overwritten (a read-for-ownership). So the tile is assembled here, in the framebuffer's own
+// layout row by row, and store_tile copies each row of each AOV with streaming stores, which
+// write whole cache lines straight to memory without reading them first. The framebuffer is
+// written once per frame and not read back during it, so keeping it out of the cache costs
+// nothing. docs/performance.md has the measurements.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/framebuffer.h"
+#include "common/hit.h"
+#include "common/tiles.h"
+
+namespace rayster {
+
+struct FramebufferTile {
+  Tile tile{0, 0, 0, 0};
+  // The AOVs of the tile's pixels, row by row (tile.width() per row), as in Framebuffer.
+  std::vector<vec4> color;
+  std::vector<float> z;
+  std::vector<std::int32_t> object_id;
+  std::vector<std::int32_t> prim_id;
+  std::vector<vec3> normal;
+
+  // Makes room for `t` (keeping the capacity: no allocation once the largest tile is seen).
+  // The contents are left as they were: every pixel must be written before store_tile.
+  void reset(const Tile& t);
+  std::size_t index(int x, int y) const {
+    return std::size_t(y - tile.y0) * std::size_t(tile.width()) + std::size_t(x - tile.x0);
+  }
+};
+
+// Copies every AOV of `t` to its place in `fb`.
+void store_tile(const FramebufferTile& t, Framebuffer& fb);
+// Copies the hits of `from` (a tile's) to their place in `to` (the image's).
+void store_hits(const HitBuffer& from, HitBuffer& to);
+
+}  // namespace rayster
