@@ -2,10 +2,11 @@
 //
 // At 1280x720, for 1 and 2 threads, over `repeats` frames after one warm-up frame (min and
 // median):
-//   frame       what one frame costs: make_frame (the shared vertex stage) + Rasterizer::render
-//               (binning, setup, rasterization and depth test, resolve, the shared fragment
-//               stage writing every AOV); no file writes
-//   vertex      make_frame alone (part of frame)
+//   frame       what one frame costs: Frame::update (the shared vertex stage, into the
+//               arrays of the previous frame) + Rasterizer::render (binning, setup,
+//               rasterization and depth test, resolve, the shared fragment stage writing every
+//               AOV); no file writes
+//   vertex      Frame::update alone (part of frame)
 //   raster      Rasterizer::render alone (part of frame)
 //   visibility  Rasterizer::rasterize, measured separately: stages 2-10 without shading
 // SCENE is a benchmark scene name (app/bench_scenes.h) or a scene file (rendered at 1280x720);
@@ -16,11 +17,10 @@
 // each in a child process with GLIBC_TUNABLES set (app/llvmpipe_bench.h), and prints the
 // ratio of our median frame time to llvmpipe's (below 1: we are faster). --no-gl skips it.
 //
-// Measuring conditions (docs/performance.md): the Rasterizer and its buffers (bins, tile
-// scratch, HitBuffer, Framebuffer) are made once and reused by every frame; glibc's malloc is
-// told to keep freed memory (no mmap for big blocks, no trimming), as for the llvmpipe
-// reference figures, so that the frame's own allocations (the vertex stage's arrays) are not
-// paid for in page faults on every repeat.
+// Measuring conditions (docs/performance.md): the Frame (the vertex stage's arrays) and the
+// Rasterizer with its buffers (bins, tile scratch, Framebuffer) are made once and reused by
+// every frame, as OpenGL keeps its vertex buffers; glibc's malloc is told to keep freed memory
+// (no mmap for big blocks, no trimming), as for the llvmpipe reference figures.
 #include <fmt/core.h>
 #include <malloc.h>
 #include <nlohmann/json.hpp>
@@ -83,9 +83,10 @@ void bench_scene_threads(const std::string& name, const Scene& scene, const Rend
   raster_options.keep_hits = false;  // what `rayster raster` does unless --terms asks for them
   raster::Rasterizer rasterizer(raster_options);
   std::vector<double> frame, vertex, raster, visibility;
+  Frame f = make_frame(scene, options);
   for (int r = 0; r <= repeats; ++r) {  // r == 0: the warm-up frame, not counted
     const Clock::time_point t0 = Clock::now();
-    const Frame f = make_frame(scene, options);
+    f.update();
     const double v = seconds_since(t0);
     const Clock::time_point t1 = Clock::now();
     rasterizer.render(f);

@@ -16,9 +16,9 @@ VertexOut vertex_shader(const VertexIn& in, const Uniforms& u) {
 // L, V, N at the centroid. A back face is lit with -N under two_side, else with N as it is
 // (OpenGL's default, two_side false: N then points away from the eye).
 // lecture 06: flat shading for contrast, one face normal lit once per triangle
-TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
+TriangleOut triangle_stage(const Varyings& a, const Varyings& b, const Varyings& c,
                            const Uniforms& u) {
-  const vec3 v_e0 = a.varyings.p_eye, v_e1 = b.varyings.p_eye, v_e2 = c.varyings.p_eye;
+  const vec3 v_e0 = a.p_eye, v_e1 = b.p_eye, v_e2 = c.p_eye;
   TriangleOut out;
   out.front_facing = is_front_facing(v_e0, v_e1, v_e2);
   vec3 N = normalize_or_zero(glm::cross(v_e1 - v_e0, v_e2 - v_e0));

@@ -9,7 +9,7 @@ namespace rayster::flat {
 // Passes v_e, n_e and the texture coordinates on (the colour is the triangle's).
 VertexOut vertex_shader(const VertexIn& in, const Uniforms& u);
 // Face normal from the eye-space vertices, lit at the centroid, for the side facing the eye.
-TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
+TriangleOut triangle_stage(const Varyings& a, const Varyings& b, const Varyings& c,
                            const Uniforms& u);
 // color <- the triangle's colour, modulated by the texture.
 FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u);

@@ -10,9 +10,16 @@ mat3 normal_matrix(const mat4& model_view) { return glm::transpose(glm::inverse(
 
 Frame::Frame(const Scene& s, const RenderOptions& o)
     : scene(&s), options(o), camera(s.camera, s.image.width, s.image.height) {
+  update();
+}
+
+void Frame::update() {
+  const Scene& s = *scene;
+  camera = Camera(s.camera, s.image.width, s.image.height);
   lights = lights_to_eye(s.lights, camera.view());
-  objects.reserve(s.objects.size());
-  for (const Object& object : s.objects) {
+  objects.resize(s.objects.size());
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const Object& object = s.objects[i];
     const Material& material = s.materials.at(std::size_t(object.material));
     Uniforms u;
     u.model_view = camera.view() * object.model;
@@ -21,7 +28,7 @@ Frame::Frame(const Scene& s, const RenderOptions& o)
     u.material = &material;
     u.light_model = &s.light_model;
     u.lights = lights;  // a span over this frame's vector (frame.h: move-only)
-    objects.push_back(run_vertex_stage(object, material, u, o.shading, o.threads));
+    run_vertex_stage(object, material, u, options.shading, options.threads, objects[i]);
   }
 }
 

@@ -28,6 +28,10 @@ struct Frame {
   std::vector<EyeLight> lights;        // the scene's lights, moved into eye space
   std::vector<ShadedObject> objects;   // objectID order
 
+  // Runs everything above again from the scene as it is now (its camera, lights or objects
+  // may have moved: the next frame), reusing the vertex stage's arrays.
+  void update();
+
   int width() const { return camera.width(); }
   int height() const { return camera.height(); }
 };

@@ -30,7 +30,7 @@ VertexOut vertex_shader(const VertexIn& in, const Uniforms& u) {
 }
 
 // Facing only: it chooses which of the two colours the fragments read.
-TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
+TriangleOut triangle_stage(const Varyings& a, const Varyings& b, const Varyings& c,
                            const Uniforms& /*u*/) {
   return facing_only(a, b, c);
 }

@@ -16,7 +16,7 @@ namespace rayster::gouraud {
 // Lights the vertex (and, with two_side, its back side with -N) and attaches the colours.
 VertexOut vertex_shader(const VertexIn& in, const Uniforms& u);
 // Facing only.
-TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
+TriangleOut triangle_stage(const Varyings& a, const Varyings& b, const Varyings& c,
                            const Uniforms& u);
 // color <- the interpolated colour of the visible side, modulated by the texture.
 FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u);

@@ -16,7 +16,7 @@ VertexOut vertex_shader(const VertexIn& in, const Uniforms& u) {
 }
 
 // Facing only: a two_side back face flips N in the fragment shader.
-TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
+TriangleOut triangle_stage(const Varyings& a, const Varyings& b, const Varyings& c,
                            const Uniforms& /*u*/) {
   return facing_only(a, b, c);
 }

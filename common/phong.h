@@ -12,7 +12,7 @@
 namespace rayster::phong {
 
 VertexOut vertex_shader(const VertexIn& in, const Uniforms& u);
-TriangleOut triangle_stage(const VertexOut& a, const VertexOut& b, const VertexOut& c,
+TriangleOut triangle_stage(const Varyings& a, const Varyings& b, const Varyings& c,
                            const Uniforms& u);
 // N <- normalize(n_e^p) (negated on a back face with two_side), lit at v_e^p, textured.
 FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u);

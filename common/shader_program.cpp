@@ -53,14 +53,14 @@ VertexOut run_vertex_shader(ShadingMode mode, const VertexIn& in, const Uniforms
   return phong::vertex_shader(in, u);  // not reached: every mode is handled above
 }
 
-TriangleOut facing_only(const VertexOut& a, const VertexOut& b, const VertexOut& c) {
+TriangleOut facing_only(const Varyings& a, const Varyings& b, const Varyings& c) {
   TriangleOut out;
-  out.front_facing = is_front_facing(a.varyings.p_eye, b.varyings.p_eye, c.varyings.p_eye);
+  out.front_facing = is_front_facing(a.p_eye, b.p_eye, c.p_eye);
   return out;
 }
 
-TriangleOut run_triangle_stage(ShadingMode mode, const VertexOut& a, const VertexOut& b,
-                               const VertexOut& c, const Uniforms& u) {
+TriangleOut run_triangle_stage(ShadingMode mode, const Varyings& a, const Varyings& b,
+                               const Varyings& c, const Uniforms& u) {
   switch (mode) {
     case ShadingMode::Flat:
       return flat::triangle_stage(a, b, c, u);

@@ -66,7 +66,7 @@ VertexOut transform_vertex(const VertexIn& in, const Uniforms& u);
 // Facing (DESIGN.md): front when dot((v1 - v0) x (v2 - v0), P_eye) < 0, P_eye = v0 in eye space.
 bool is_front_facing(vec3 p0_eye, vec3 p1_eye, vec3 p2_eye);
 // The triangle stage of programs that need only the facing (Gouraud, Phong).
-TriangleOut facing_only(const VertexOut& a, const VertexOut& b, const VertexOut& c);
+TriangleOut facing_only(const Varyings& a, const Varyings& b, const Varyings& c);
 // GL_MODULATE: the lit colour times the texture's colour at uv (unchanged without a texture).
 vec4 modulate_texture(vec4 color, const Material& m, vec2 uv);
 // normalize(n), or 0 for a zero vector (a degenerate triangle, a zero mesh normal, opposite
@@ -78,8 +78,8 @@ inline vec3 normalize_or_zero(vec3 n) {
 
 // Dispatch to the program for `mode` (flat.h, gouraud.h, phong.h).
 VertexOut run_vertex_shader(ShadingMode mode, const VertexIn& in, const Uniforms& u);
-TriangleOut run_triangle_stage(ShadingMode mode, const VertexOut& a, const VertexOut& b,
-                               const VertexOut& c, const Uniforms& u);
+TriangleOut run_triangle_stage(ShadingMode mode, const Varyings& a, const Varyings& b,
+                               const Varyings& c, const Uniforms& u);
 FragmentOut run_fragment_shader(ShadingMode mode, const FragmentIn& in, const Uniforms& u);
 
 // The render path runs the same fragment shaders over a batch of fragments at once

@@ -11,12 +11,20 @@ namespace rayster {
 // lecture 03: the vertex stage
 ShadedObject run_vertex_stage(const Object& object, const Material& material,
                               const Uniforms& uniforms, ShadingMode mode, int threads) {
+  ShadedObject out;
+  run_vertex_stage(object, material, uniforms, mode, threads, out);
+  return out;
+}
+
+void run_vertex_stage(const Object& object, const Material& material, const Uniforms& uniforms,
+                      ShadingMode mode, int threads, ShadedObject& out) {
   const Mesh& mesh = object.mesh;
   const std::size_t n = mesh.vertex_count();
-  ShadedObject out;
   out.object = &object;
   out.material = &material;
   out.uniforms = uniforms;
+  // (Arrays that already have the right size are kept as they are: every element is
+  // overwritten below, and the padding vertex stays zero.)
   out.p_clip.resize(n);
   out.varyings.resize(n);
   out.p_world.resize(n + 1, vec3(0.0f));  // + 1: Embree's padding (vertex_stage.h)
@@ -49,13 +57,10 @@ ShadedObject run_vertex_stage(const Object& object, const Material& material,
     const std::size_t end = std::min(t, (chunk + 1) * kChunk);
     for (std::size_t i = chunk * kChunk; i < end; ++i) {
       const uvec3& tri = mesh.triangles[i];
-      VertexOut a{out.p_clip[tri[0]], out.varyings[tri[0]]};
-      VertexOut b{out.p_clip[tri[1]], out.varyings[tri[1]]};
-      VertexOut c{out.p_clip[tri[2]], out.varyings[tri[2]]};
-      out.triangles[i] = run_triangle_stage(mode, a, b, c, uniforms);
+      out.triangles[i] = run_triangle_stage(mode, out.varyings[tri[0]], out.varyings[tri[1]],
+                                            out.varyings[tri[2]], uniforms);
     }
   });
-  return out;
 }
 
 }  // namespace rayster

@@ -33,5 +33,9 @@ struct ShadedObject {
 // the thread count).
 ShadedObject run_vertex_stage(const Object& object, const Material& material,
                               const Uniforms& uniforms, ShadingMode mode, int threads = 0);
+// The same into `out`, reusing its arrays (no allocation when the sizes are unchanged: the
+// next frame of an animation or a benchmark).
+void run_vertex_stage(const Object& object, const Material& material, const Uniforms& uniforms,
+                      ShadingMode mode, int threads, ShadedObject& out);
 
 }  // namespace rayster

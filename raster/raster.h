@@ -45,6 +45,7 @@ class Rasterizer {
   const Framebuffer& render(const Frame& frame);
 
   const RasterOptions& options() const { return options_; }
+  // The visibility buffer of the last rasterize(), or of the last render() with keep_hits.
   const HitBuffer& hits() const { return hits_; }
   const Framebuffer& framebuffer() const { return fb_; }
   const FrameGeometry& geometry() const { return geometry_; }

@@ -35,6 +35,9 @@ Hit resolve_hit(const ResolveSetup& s, Interpolation interp, int x, int y) {
   return hit;
 }
 
+// Runs shorter than this are resolved pixel by pixel (resolve_hit), longer ones in a vector loop.
+constexpr int kShortRun = 4;
+
 [[gnu::target_clones("avx512f", "avx2", "default")]]
 void resolve_tile(const TileState& state, Interpolation interp, HitBuffer& hits) {
   const Tile& t = state.tile;
@@ -53,6 +56,11 @@ void resolve_tile(const TileState& state, Interpolation interp, HitBuffer& hits)
         std::fill(out + i, out + j, Hit{});
       } else {
         const ResolveSetup& s = state.drawn[std::size_t(w)];
+        if (j - i < kShortRun) {  // a few pixels of a small triangle: one at a time
+          for (int k = i; k < j; ++k) out[k] = resolve_hit(s, interp, t.x0 + k, y);
+          i = j;
+          continue;
+        }
         const double py = y + kPixelCenter - s.oy;
         float depth[TileState::kSide], b1[TileState::kSide], b2[TileState::kSide];
         const int x0 = t.x0 + i;

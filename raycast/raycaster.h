@@ -68,6 +68,7 @@ class Raycaster {
   template <class Trace>
   const Framebuffer& render_tiles(const Frame& frame, const RaycastOptions& options,
                                   const char* label, Trace&& trace);
+  // The image's visibility buffer of the last render made with options.keep_hits.
   const HitBuffer& hits() const { return hits_; }
   const Framebuffer& framebuffer() const { return fb_; }
   // The buffers themselves, moved out (the next render allocates new ones).

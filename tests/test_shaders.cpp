@@ -161,7 +161,7 @@ TEST_CASE("flat shading lights the triangle once at its centroid with the face n
   const VertexOut a = flat::vertex_shader({vec3(-1.0f, -1.0f, -3.0f), up, vec2(0.0f, 0.0f)}, u);
   const VertexOut b = flat::vertex_shader({vec3(2.0f, -1.0f, -3.0f), up, vec2(1.0f, 0.0f)}, u);
   const VertexOut c = flat::vertex_shader({vec3(-1.0f, 2.0f, -3.0f), up, vec2(0.0f, 1.0f)}, u);
-  const TriangleOut tri = flat::triangle_stage(a, b, c, u);
+  const TriangleOut tri = flat::triangle_stage(a.varyings, b.varyings, c.varyings, u);
   CHECK(tri.front_facing);
   CHECK_NEAR(tri.face_normal, vec3(0.0f, 0.0f, 1.0f));
   CHECK_NEAR(tri.flat_color, vec4(0.54f, 0.54f, 0.54f, 1.0f));
@@ -188,14 +188,14 @@ TEST_CASE("flat shading lights the triangle once at its centroid with the face n
   }
   SECTION("a back face keeps its normal without two_side and flips it with two_side") {
     // Reversed order: the face normal is (0, 0, -1), pointing away from the eye.
-    const TriangleOut back = flat::triangle_stage(a, c, b, u);
+    const TriangleOut back = flat::triangle_stage(a.varyings, c.varyings, b.varyings, u);
     CHECK_FALSE(back.front_facing);
     // two_side false: lit with (0, 0, -1): n.VP = -1, no diffuse: 0.04.
     CHECK_NEAR(back.face_normal, vec3(0.0f, 0.0f, -1.0f));
     CHECK_NEAR(back.flat_color, vec4(0.04f, 0.04f, 0.04f, 1.0f));
     // two_side true: lit with -(0, 0, -1) = (0, 0, 1): 0.54 again.
     s.light_model.two_side = true;
-    const TriangleOut back2 = flat::triangle_stage(a, c, b, u);
+    const TriangleOut back2 = flat::triangle_stage(a.varyings, c.varyings, b.varyings, u);
     CHECK_NEAR(back2.face_normal, vec3(0.0f, 0.0f, 1.0f));
     CHECK_NEAR(back2.flat_color, vec4(0.54f, 0.54f, 0.54f, 1.0f));
   }
@@ -269,7 +269,7 @@ TEST_CASE("two_side flips the normal and the colour of back faces", "[shaders]")
     {
       const VertexOut a = gouraud::vertex_shader(i0, u), b = gouraud::vertex_shader(i1, u),
                       c = gouraud::vertex_shader(i2, u);
-      const TriangleOut tri = gouraud::triangle_stage(a, b, c, u);
+      const TriangleOut tri = gouraud::triangle_stage(a.varyings, b.varyings, c.varyings, u);
       CHECK_FALSE(tri.front_facing);
       const FragmentOut f = gouraud::fragment_shader(at_vertex(a, tri), u);
       CHECK_NEAR(f.color, two_side ? kLitBack : kLitFront);
@@ -279,7 +279,7 @@ TEST_CASE("two_side flips the normal and the colour of back faces", "[shaders]")
     {
       const VertexOut a = phong::vertex_shader(i0, u), b = phong::vertex_shader(i1, u),
                       c = phong::vertex_shader(i2, u);
-      const TriangleOut tri = phong::triangle_stage(a, b, c, u);
+      const TriangleOut tri = phong::triangle_stage(a.varyings, b.varyings, c.varyings, u);
       CHECK_FALSE(tri.front_facing);
       const FragmentOut f = phong::fragment_shader(at_vertex(a, tri), u);
       CHECK_NEAR(f.color, two_side ? kLitBack : kLitFront);
@@ -318,6 +318,6 @@ TEST_CASE("the dispatchers run the program the shading mode names", "[shaders]")
   const VertexOut a = run_vertex_shader(ShadingMode::Flat, in, u);
   const VertexOut b = run_vertex_shader(ShadingMode::Flat, i1, u);
   const VertexOut c = run_vertex_shader(ShadingMode::Flat, i2, u);
-  CHECK(run_triangle_stage(ShadingMode::Flat, a, b, c, u).flat_color.w == 1.0f);
-  CHECK(run_triangle_stage(ShadingMode::Phong, a, b, c, u).flat_color.w == 0.0f);
+  CHECK(run_triangle_stage(ShadingMode::Flat, a.varyings, b.varyings, c.varyings, u).flat_color.w == 1.0f);
+  CHECK(run_triangle_stage(ShadingMode::Phong, a.varyings, b.varyings, c.varyings, u).flat_color.w == 0.0f);
 }
