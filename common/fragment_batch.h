@@ -20,6 +20,7 @@ inline constexpr int kBatchSize = 256;  // one 16x16 tile
 // only these.
 struct VaryingsRead {
   bool p_eye = false, n_eye = false, uv = false, color = false, color_back = false;
+  bool facing = false;  // which side of its triangle a fragment is on (two-sided lighting)
 };
 
 struct FragmentBatch {
@@ -30,7 +31,7 @@ struct FragmentBatch {
   alignas(64) std::uint32_t pixel[kBatchSize];  // where it goes (FramebufferTile::index)
   alignas(64) std::int32_t prim[kBatchSize];    // primID
   alignas(64) float depth[kBatchSize];          // eye depth (the Z AOV)
-  alignas(64) std::int32_t front[kBatchSize];   // 1: the triangle faces the eye
+  alignas(64) std::int32_t front[kBatchSize];   // 1: the triangle faces the eye (1 when unread)
 
   // The interpolated varyings (the seed's "^p"), component by component.
   alignas(64) float p_eye[3][kBatchSize];

@@ -58,7 +58,7 @@ class BatchShader {
     batch_.pixel[i] = pixel;
     batch_.prim[i] = hit.prim;
     batch_.depth[i] = hit.depth;
-    batch_.front[i] = facing_[prim].front_facing ? 1 : 0;
+    batch_.front[i] = !read_.facing || facing_[prim].front_facing ? 1 : 0;
     // fragment_inputs' interpolation, for the varyings the program reads.
     if (read_.p_eye) store(batch_.p_eye, i, blend(a.p_eye, b.p_eye, c.p_eye, w0, w1, w2));
     if (read_.n_eye) store(batch_.n_eye, i, blend(a.n_eye, b.n_eye, c.n_eye, w0, w1, w2));
@@ -84,7 +84,7 @@ class BatchShader {
       const Varyings& a = varyings_[tri[0]];
       const Varyings& b = varyings_[tri[1]];
       const Varyings& c = varyings_[tri[2]];
-      const std::int32_t front = facing_[std::size_t(prim)].front_facing ? 1 : 0;
+      const std::int32_t front = !read_.facing || facing_[std::size_t(prim)].front_facing ? 1 : 0;
       alignas(64) float w1[kBatchSize], w2[kBatchSize];
       for (int j = 0; j < m; ++j) {
         const int i = first + j;

@@ -63,12 +63,12 @@ void fragment_shader(FragmentBatch& f, const Uniforms& u) {
   modulate_texture(f, *u.material);
 }
 
-// Gouraud reads the blended colours (the back one only with two_side), the normal for the N
-// AOV, and the texture coordinates if textured.
+// Gouraud reads the blended colours (the back one, and the facing, only with two_side), the
+// normal for the N AOV, and the texture coordinates if textured.
 VaryingsRead varyings_read(const Uniforms& u) {
   VaryingsRead read;
   read.n_eye = read.color = true;
-  read.color_back = u.light_model->two_side;
+  read.color_back = read.facing = u.light_model->two_side;
   read.uv = u.material->texture != nullptr;
   return read;
 }

@@ -63,12 +63,13 @@ inline LightTerms light_terms(const MaterialTerms& m, const EyeLight& light, Lig
   // L_j = VP: unit vector from P towards the light; r_j its distance (positional lights).
   // Directional: position.xyz is already the unit direction (lights_to_eye), and the seed says
   // "the attenuation and spotlight terms are ignored": att = spot = 1.
-  // (Every factor is computed and then selected, never skipped: straight-line code vectorizes.)
+  // (Every factor is computed and then selected, never skipped: straight-line code vectorizes.
+  // A vector is normalized with one division, 1 / length, and three products.)
   const bool directional = kind.directional;
   // GL_POSITION is homogeneous: the light sits at xyz / w.
   const vec3 to_light = vec3(light.position) / (directional ? 1.0f : light.position.w) - p_eye;
   const float r = glm::length(to_light);
-  const vec3 VP = directional ? vec3(light.position) : to_light / r;
+  const vec3 VP = directional ? vec3(light.position) : to_light * (1.0f / r);
   // 1 / (a_j + b_j r_j + c_j r_j^2)
   const float falloff = 1.0f / (light.k0 + light.k1 * r + light.k2 * r * r);
   const float att = directional ? 1.0f : falloff;
@@ -83,7 +84,7 @@ inline LightTerms light_terms(const MaterialTerms& m, const EyeLight& light, Lig
   // vector; take h = 0 there, so the highlight is 0 (or 1 with shininess 0, as for n.h = 0).
   const vec3 half = VP + V;
   const float half_len = glm::length(half);
-  const vec3 h = half_len > 0.0f ? half / half_len : vec3(0.0f);
+  const vec3 h = half_len > 0.0f ? half * (1.0f / half_len) : vec3(0.0f);
 
   const float n_dot_vp = glm::dot(N, VP);
   const float n_dot_h = glm::dot(N, h);

@@ -52,10 +52,12 @@ void fragment_shader(FragmentBatch& f, const Uniforms& u) {
   modulate_texture(f, *u.material);
 }
 
-// Phong reads the eye-space point and normal (and the texture coordinates, if textured).
+// Phong reads the eye-space point and normal (the facing with two_side, the texture coordinates
+// if textured).
 VaryingsRead varyings_read(const Uniforms& u) {
   VaryingsRead read;
   read.p_eye = read.n_eye = true;
+  read.facing = u.light_model->two_side;  // a back face flips N
   read.uv = u.material->texture != nullptr;
   return read;
 }
