@@ -2,12 +2,14 @@
 //
 // At 1280x720, for 1 and 2 threads, over `repeats` frames after one warm-up frame (min and
 // median):
-//   frame       what one frame costs: Frame::update (the shared vertex stage, into the
-//               arrays of the previous frame) + Rasterizer::render (binning, setup,
-//               rasterization and depth test, resolve, the shared fragment stage writing every
-//               AOV); no file writes
+//   frame       what one frame of `rayster raster -o OUT.png` costs, and what llvmpipe's frame
+//               produces (a colour buffer, with a z-buffer for visibility): Frame::update (the
+//               shared vertex stage, into the arrays of the previous frame) +
+//               Rasterizer::render with the colour only (binning, setup, rasterization and
+//               depth test, resolve, the shared fragment stage); no file writes
 //   vertex      Frame::update alone (part of frame)
 //   raster      Rasterizer::render alone (part of frame)
+//   all AOVs    Rasterizer::render writing every AOV (what --aov adds), measured separately
 //   visibility  Rasterizer::rasterize, measured separately: stages 2-10 without shading
 // SCENE is a benchmark scene name (app/bench_scenes.h) or a scene file (rendered at 1280x720);
 // without it: fill-1, fill-8, mesh-1k, mesh-100k, mesh-1m, tiny-1m.
@@ -68,7 +70,7 @@ struct Result {
   std::string scene;
   std::size_t triangles = 0;
   int threads = 0;
-  Stats frame, vertex, raster, visibility;
+  Stats frame, vertex, raster, raster_aovs, visibility;
   double mtris_per_s = 0.0;  // triangles / median frame time
   std::optional<LlvmpipeResult> llvmpipe;  // same scene, same thread count (LP_NUM_THREADS)
   double ratio() const { return llvmpipe ? frame.median / llvmpipe->frame_ms.median : 0.0; }
@@ -79,10 +81,14 @@ void bench_scene_threads(const std::string& name, const Scene& scene, const Rend
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
   RenderOptions options = base;
   options.threads = threads;
+  // What `rayster raster -o OUT.png` runs: no visibility buffer kept, the colour only.
   raster::RasterOptions raster_options;
-  raster_options.keep_hits = false;  // what `rayster raster` does unless --terms asks for them
+  raster_options.keep_hits = false;
+  raster_options.aovs = false;
   raster::Rasterizer rasterizer(raster_options);
-  std::vector<double> frame, vertex, raster, visibility;
+  raster_options.aovs = true;  // and with --aov
+  raster::Rasterizer rasterizer_aovs(raster_options);
+  std::vector<double> frame, vertex, raster, raster_aovs, visibility;
   Frame f = make_frame(scene, options);
   for (int r = 0; r <= repeats; ++r) {  // r == 0: the warm-up frame, not counted
     const Clock::time_point t0 = Clock::now();
@@ -94,9 +100,13 @@ void bench_scene_threads(const std::string& name, const Scene& scene, const Rend
     const Clock::time_point t2 = Clock::now();
     rasterizer.rasterize(f);
     const double vis = seconds_since(t2);
+    const Clock::time_point t3 = Clock::now();
+    rasterizer_aovs.render(f);
+    const double all = seconds_since(t3);
     if (r == 0) continue;
     vertex.push_back(v);
     raster.push_back(s);
+    raster_aovs.push_back(all);
     frame.push_back(v + s);
     visibility.push_back(vis);
   }
@@ -107,6 +117,7 @@ void bench_scene_threads(const std::string& name, const Scene& scene, const Rend
   res.frame = stats_ms(frame);
   res.vertex = stats_ms(vertex);
   res.raster = stats_ms(raster);
+  res.raster_aovs = stats_ms(raster_aovs);
   res.visibility = stats_ms(visibility);
   res.mtris_per_s = double(res.triangles) / (res.frame.median * 1e-3) / 1e6;
   out.push_back(res);
@@ -134,14 +145,14 @@ void run_bench(const BenchArgs& args) {
     fmt::print("rayster bench raster: {}x{}, {} shading, median and min of {} frames after a "
                "warm-up; buffers reused, malloc keeps freed memory\n\n"
                "{}"
-               "{:<10} {:>9} {:>7} {:>17} {:>9} {:>9} {:>11} {:>8} {:>17} {:>7}\n",
+               "{:<10} {:>9} {:>7} {:>17} {:>9} {:>9} {:>9} {:>11} {:>8} {:>17} {:>7}\n",
                scenes.front().image.width, scenes.front().image.height, args.shading, args.repeats,
                with_gl ? fmt::format("llvmpipe: fixed-function gouraud, one child process per "
                                      "LP_NUM_THREADS, GLIBC_TUNABLES={}\n",
                                      kGlibcTunables)
                        : std::string(have_gl() ? "" : "llvmpipe: not measured (built without OpenGL)\n"),
                "scene", "triangles", "threads", "frame ms med/min", "vertex", "raster",
-               "visibility", "Mtris/s", "llvmpipe med/min", "ratio");
+               "all AOVs", "visibility", "Mtris/s", "llvmpipe med/min", "ratio");
   std::vector<Result> results;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     for (int threads : {1, 2}) {
@@ -153,9 +164,11 @@ void run_bench(const BenchArgs& args) {
                                    r.llvmpipe->frame_ms.min, r.ratio())
                      : std::string();
       if (!args.json)
-        fmt::print("{:<10} {:>9} {:>7} {:>8.2f} /{:>7.2f} {:>9.2f} {:>9.2f} {:>11.2f} {:>8.1f}{}\n",
+        fmt::print("{:<10} {:>9} {:>7} {:>8.2f} /{:>7.2f} {:>9.2f} {:>9.2f} {:>9.2f} {:>11.2f} "
+                   "{:>8.1f}{}\n",
                    r.scene, r.triangles, r.threads, r.frame.median, r.frame.min, r.vertex.median,
-                   r.raster.median, r.visibility.median, r.mtris_per_s, gl_cols);
+                   r.raster.median, r.raster_aovs.median, r.visibility.median, r.mtris_per_s,
+                   gl_cols);
     }
   }
   if (args.json) {
@@ -172,6 +185,7 @@ void run_bench(const BenchArgs& args) {
                       {"frame_ms", st(r.frame)},
                       {"vertex_ms", st(r.vertex)},
                       {"raster_ms", st(r.raster)},
+                      {"raster_all_aovs_ms", st(r.raster_aovs)},
                       {"visibility_ms", st(r.visibility)},
                       {"mtris_per_s", r.mtris_per_s},
                       {"llvmpipe", gl}});

@@ -81,7 +81,9 @@ SceneResult bench_one(const std::string& name, const BenchArgs& args) {
   out.triangles = scene.triangle_count();
   out.width = scene.image.width;
   out.height = scene.image.height;
-  const std::vector<Tile> tiles = make_tiles(scene.image.width, scene.image.height);
+  // The render's tiles (the bare loop traces the same packets in the same order).
+  const std::vector<Tile> tiles =
+      make_tiles(scene.image.width, scene.image.height, raycast::kRaycastTileSize);
 
   for (int threads : {1, 2}) {
     RenderOptions options;

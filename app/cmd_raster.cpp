@@ -64,6 +64,7 @@ void run_raster(RasterArgs& args) {
   if (!args.render.output.empty() || !args.terms.empty()) {
     raster::RasterOptions render_options = options;
     render_options.keep_hits = !args.terms.empty();  // the visibility buffer, for --terms only
+    render_options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
     raster::Rasterizer rasterizer(render_options);
     const Framebuffer& fb = rasterizer.render(frame);
     RenderArgs out = args.render;

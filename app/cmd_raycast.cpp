@@ -51,6 +51,7 @@ void run_warped(RaycastArgs& args) {
   raycast::RaycastOptions options;
   options.robust = args.robust;
   options.progress = !args.render.quiet;
+  options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
   HitBuffer hits;  // the visibility buffer, kept only for --terms
   const Framebuffer fb =
       raycast::render_warped(warped, options, args.terms.empty() ? nullptr : &hits);
@@ -81,6 +82,7 @@ void run_raycast(RaycastArgs& args) {
     raycast::RaycastOptions options;
     options.robust = args.robust;
     options.progress = !args.render.quiet && !args.render.json;
+    options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
     HitBuffer hits;  // the visibility buffer, kept only for --terms
     const Framebuffer fb = raycast::render(embree, options, args.terms.empty() ? nullptr : &hits);
     write_outputs(args.render, fb);

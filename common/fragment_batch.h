@@ -14,7 +14,7 @@
 
 namespace rayster {
 
-inline constexpr int kBatchSize = 256;  // one 16x16 tile
+inline constexpr int kBatchSize = 256;  // fragments shaded together
 
 // Which varyings a program reads (GLSL's "active" varyings): the fragment stage interpolates
 // only these.

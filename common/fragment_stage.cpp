@@ -35,8 +35,9 @@ class BatchShader {
  public:
   static constexpr int kShortRun = 4;  // runs shorter than this are added pixel by pixel
 
-  BatchShader(const Frame& frame, FramebufferTile& out)
+  BatchShader(const Frame& frame, FramebufferTile& out, bool aovs)
       : frame_(frame),
+        aovs_(aovs),
         color_(out.color.data()),
         z_(out.z.data()),
         object_id_(out.object_id.data()),
@@ -149,6 +150,7 @@ class BatchShader {
     for (int i = 0; i < n; ++i) {
       color[i] = vec4(b.out_color[0][i], b.out_color[1][i], b.out_color[2][i], b.out_color[3][i]);
     }
+    if (!aovs_) return;
     for (int i = 0; i < n; ++i) normal[i] = vec3(b.out_n[0][i], b.out_n[1][i], b.out_n[2][i]);
     std::copy_n(b.depth, n, z);
     std::fill_n(object_id, n, object_);
@@ -161,6 +163,7 @@ class BatchShader {
     for (int i = 0; i < n; ++i) {
       const std::uint32_t p = b.pixel[i];
       color_[p] = vec4(b.out_color[0][i], b.out_color[1][i], b.out_color[2][i], b.out_color[3][i]);
+      if (!aovs_) continue;
       normal_[p] = vec3(b.out_n[0][i], b.out_n[1][i], b.out_n[2][i]);
       z_[p] = b.depth[i];
       object_id_[p] = object_;
@@ -187,6 +190,7 @@ class BatchShader {
   }
 
   const Frame& frame_;
+  const bool aovs_;  // every AOV, or the colour only (Framebuffer::has_aovs)
   // The tile's AOVs (indexed by FramebufferTile::index).
   vec4* color_;
   float* z_;
@@ -210,7 +214,8 @@ void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Fra
   // The tile is assembled in cache (one per thread, reused) and then stored in one go.
   static thread_local FramebufferTile out;
   out.reset(tile);
-  BatchShader shader(frame, out);
+  const bool aovs = fb.has_aovs();
+  BatchShader shader(frame, out, aovs);
   const int width = tile.width();
   for (int y = tile.y0; y < tile.y1; ++y) {
     const Hit* row = &hits.at(tile.x0, y);
@@ -226,6 +231,7 @@ void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Fra
         // Seed: "Framebuffer[i, j] <- <background color>", and every AOV's empty value.
         for (std::size_t i = row_start + x; i < row_start + end; ++i) {
           out.color[i] = background;
+          if (!aovs) continue;
           out.z[i] = std::numeric_limits<float>::infinity();
           out.object_id[i] = kBackground;
           out.prim_id[i] = kBackground;

@@ -29,8 +29,11 @@ struct Framebuffer {
   AovArray<vec3> normal;
 
   Framebuffer() = default;
-  // Cleared to the background (the seed's "Framebuffer[i, j] <- <background color>").
-  Framebuffer(int w, int h, vec3 background);
+  // Cleared to the background (the seed's "Framebuffer[i, j] <- <background color>"). With
+  // aovs = false only the colour is kept (all a PNG needs, and all OpenGL's colour buffer
+  // holds): the other arrays stay empty and the fragment stage does not write them.
+  Framebuffer(int w, int h, vec3 background, bool aovs = true);
+  bool has_aovs() const { return z.size() == pixel_count(); }
   std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }
   std::size_t pixel_count() const { return std::size_t(width) * height; }
 };

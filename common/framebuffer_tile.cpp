@@ -61,6 +61,7 @@ void FramebufferTile::reset(const Tile& t) {
 
 void store_tile(const FramebufferTile& t, Framebuffer& fb) {
   store_rows(t.color.data(), t.tile, fb.color.data(), fb.width);
+  if (!fb.has_aovs()) return fence_streaming_stores();
   store_rows(t.z.data(), t.tile, fb.z.data(), fb.width);
   store_rows(t.object_id.data(), t.tile, fb.object_id.data(), fb.width);
   store_rows(t.prim_id.data(), t.tile, fb.prim_id.data(), fb.width);

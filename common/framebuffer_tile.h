@@ -37,7 +37,7 @@ struct FramebufferTile {
   }
 };
 
-// Copies every AOV of `t` to its place in `fb`.
+// Copies every AOV of `t` that `fb` holds (all, or the colour only) to its place in `fb`.
 void store_tile(const FramebufferTile& t, Framebuffer& fb);
 // Copies the hits of `from` (a tile's) to their place in `to` (the image's).
 void store_hits(const HitBuffer& from, HitBuffer& to);

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <system_error>
 
 #include "common/error.h"
@@ -79,6 +80,8 @@ const char* const kExrChannelNames[kExrChannels] = {"R", "G", "B", "A", "Z", "ob
 }  // namespace
 
 void write_exr(const Framebuffer& fb, const std::string& path) {
+  // A colour-only framebuffer has nothing for the other channels: a caller's mistake.
+  if (!fb.has_aovs()) throw std::logic_error("write_exr: the framebuffer was rendered colour-only");
   OIIO::ImageSpec spec(fb.width, fb.height, kExrChannels, OIIO::TypeDesc::FLOAT);
   spec.channelnames.assign(std::begin(kExrChannelNames), std::end(kExrChannelNames));
   spec.alpha_channel = 3;

@@ -25,6 +25,7 @@ struct RasterOptions {
   FillRule fill_rule = FillRule::TopLeft;
   bool count_coverage = false;            // also count fragments per pixel (overdraw; tests)
   bool keep_hits = true;  // Rasterizer::render keeps the image's visibility buffer (hits())
+  bool aovs = true;       // every AOV; false: the colour only (Framebuffer::has_aovs)
 };
 
 std::string to_string(FillRule rule);  // "top-left", "inclusive"

@@ -53,7 +53,8 @@ void Rasterizer::run(const Frame& frame, bool shade) {
   const bool keep_hits = !shade || options_.keep_hits;
   if (keep_hits && (hits_.width != width || hits_.height != height)) hits_ = HitBuffer(width, height);
   const vec3 background = frame.scene->image.background;
-  if (shade && (fb_.width != width || fb_.height != height)) fb_ = Framebuffer(width, height, background);
+  if (shade && (fb_.width != width || fb_.height != height || fb_.has_aovs() != options_.aovs))
+    fb_ = Framebuffer(width, height, background, options_.aovs);
   if (options_.count_coverage) coverage_.assign(std::size_t(width) * height, 0);
 
   tbb::task_arena arena(frame.options.threads > 0 ? frame.options.threads

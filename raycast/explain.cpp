@@ -97,7 +97,7 @@ std::vector<Crossing> all_crossings(const Frame& frame, const Ray& ray, bool rob
 // it (same packets), so even a tie on a shared edge comes out as in the image.
 Hit render_hit(const EmbreeScene& scene, ivec2 pixel) {
   const Frame& frame = scene.frame();
-  for (const Tile& tile : make_tiles(frame.width(), frame.height())) {
+  for (const Tile& tile : make_tiles(frame.width(), frame.height(), kRaycastTileSize)) {
     if (pixel.x < tile.x0 || pixel.x >= tile.x1 || pixel.y < tile.y0 || pixel.y >= tile.y1)
       continue;
     HitBuffer hits(frame.width(), frame.height());

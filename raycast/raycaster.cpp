@@ -36,8 +36,8 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
 HitBuffer raycast(const EmbreeScene& scene) {
   const Frame& frame = scene.frame();
   HitBuffer hits(frame.width(), frame.height());
-  parallel_for_tiles(make_tiles(frame.width(), frame.height()), frame.options.threads,
-                     [&](const Tile& tile) { trace_tile(scene, tile, hits); });
+  parallel_for_tiles(make_tiles(frame.width(), frame.height(), kRaycastTileSize),
+                     frame.options.threads, [&](const Tile& tile) { trace_tile(scene, tile, hits); });
   return hits;
 }
 

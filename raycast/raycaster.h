@@ -28,10 +28,16 @@
 
 namespace rayster::raycast {
 
+// The ray caster's tiles: 64x64 pixels, 16x16 Embree packets, the unit of work of one task
+// (measured: 16x16 tiles render mesh-100k about 7% slower, the per-tile work adding up).
+inline constexpr int kRaycastTileSize = 64;
+static_assert(kRaycastTileSize % kPacketSide == 0, "tiles are made of whole packets");
+
 struct RaycastOptions {
   bool robust = false;     // --robust: RTC_SCENE_FLAG_ROBUST
   bool progress = true;    // a progress line on a terminal for renders over a second
   bool keep_hits = true;   // Raycaster::render keeps the image's visibility buffer (hits())
+  bool aovs = true;        // every AOV; false: the colour only (Framebuffer::has_aovs)
 };
 
 // The ray the render casts for pixel (x, y): Camera::pixel_ray (through the pixel centre,
@@ -86,9 +92,9 @@ const Framebuffer& Raycaster::render_tiles(const Frame& frame, const RaycastOpti
   const int width = frame.width(), height = frame.height();
   if (options.keep_hits && (hits_.width != width || hits_.height != height))
     hits_ = HitBuffer(width, height);
-  if (fb_.width != width || fb_.height != height)
-    fb_ = Framebuffer(width, height, frame.scene->image.background);
-  const std::vector<Tile> tiles = make_tiles(width, height);
+  if (fb_.width != width || fb_.height != height || fb_.has_aovs() != options.aovs)
+    fb_ = Framebuffer(width, height, frame.scene->image.background, options.aovs);
+  const std::vector<Tile> tiles = make_tiles(width, height, kRaycastTileSize);
   std::optional<Progress> progress;
   if (options.progress) progress.emplace(label, tiles.size());
 

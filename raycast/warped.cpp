@@ -106,7 +106,8 @@ void trace_tile_warped(const WarpedScene& scene, const Tile& tile, HitBuffer& hi
 HitBuffer raycast_warped(const WarpedScene& scene) {
   const Frame& frame = scene.frame();
   HitBuffer hits(frame.width(), frame.height());
-  parallel_for_tiles(make_tiles(frame.width(), frame.height()), frame.options.threads,
+  parallel_for_tiles(make_tiles(frame.width(), frame.height(), kRaycastTileSize),
+                     frame.options.threads,
                      [&](const Tile& tile) { trace_tile_warped(scene, tile, hits); });
   return hits;
 }

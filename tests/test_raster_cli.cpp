@@ -102,6 +102,7 @@ TEST_CASE("rayster bench raster --json reports every measurement", "[raster]") {
   for (const auto& row : j["results"]) {
     CHECK(row["scene"] == "fill-1");
     CHECK(row["frame_ms"]["median"].get<double>() > 0.0);
+    CHECK(row["raster_all_aovs_ms"]["median"].get<double>() > 0.0);
     CHECK(row.contains("mtris_per_s"));
   }
   CHECK(run_rayster(dir, "bench raster --repeats 0").exit_code == 2);
