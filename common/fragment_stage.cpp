@@ -209,6 +209,9 @@ class BatchShader {
 }  // namespace
 
 // lecture 04: color <- shader(A, i, j), once per pixel
+// (Built, like the lighting, for AVX-512, AVX2 and baseline SSE2: the blending and writing
+// loops inlined here vectorize with the machine's widest registers.)
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Framebuffer& fb) {
   const vec4 background(frame.scene->image.background, 0.0f);
   // The tile is assembled in cache (one per thread, reused) and then stored in one go.
