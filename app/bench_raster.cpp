@@ -73,7 +73,10 @@ struct Result {
   Stats frame, vertex, raster, raster_aovs, visibility;
   double mtris_per_s = 0.0;  // triangles / median frame time
   std::optional<LlvmpipeResult> llvmpipe;  // same scene, same thread count (LP_NUM_THREADS)
+  // Our frame time over llvmpipe's, of the medians and of the minima (the machines are noisy:
+  // the minima are the steadier of the two).
   double ratio() const { return llvmpipe ? frame.median / llvmpipe->frame_ms.median : 0.0; }
+  double ratio_min() const { return llvmpipe ? frame.min / llvmpipe->frame_ms.min : 0.0; }
 };
 
 void bench_scene_threads(const std::string& name, const Scene& scene, const RenderOptions& base,
@@ -145,14 +148,14 @@ void run_bench(const BenchArgs& args) {
     fmt::print("rayster bench raster: {}x{}, {} shading, median and min of {} frames after a "
                "warm-up; buffers reused, malloc keeps freed memory\n\n"
                "{}"
-               "{:<10} {:>9} {:>7} {:>17} {:>9} {:>9} {:>9} {:>11} {:>8} {:>17} {:>7}\n",
+               "{:<10} {:>9} {:>7} {:>17} {:>9} {:>9} {:>9} {:>11} {:>8} {:>17} {:>14}\n",
                scenes.front().image.width, scenes.front().image.height, args.shading, args.repeats,
                with_gl ? fmt::format("llvmpipe: fixed-function gouraud, one child process per "
                                      "LP_NUM_THREADS, GLIBC_TUNABLES={}\n",
                                      kGlibcTunables)
                        : std::string(have_gl() ? "" : "llvmpipe: not measured (built without OpenGL)\n"),
                "scene", "triangles", "threads", "frame ms med/min", "vertex", "raster",
-               "all AOVs", "visibility", "Mtris/s", "llvmpipe med/min", "ratio");
+               "all AOVs", "visibility", "Mtris/s", "llvmpipe med/min", "ratio med/min");
   std::vector<Result> results;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     for (int threads : {1, 2}) {
@@ -160,8 +163,9 @@ void run_bench(const BenchArgs& args) {
       Result& r = results.back();
       if (with_gl) r.llvmpipe = measure_llvmpipe(names[i], threads, args.repeats, "gouraud");
       const std::string gl_cols =
-          r.llvmpipe ? fmt::format(" {:>8.2f} /{:>7.2f} {:>7.2f}", r.llvmpipe->frame_ms.median,
-                                   r.llvmpipe->frame_ms.min, r.ratio())
+          r.llvmpipe ? fmt::format(" {:>8.2f} /{:>7.2f} {:>6.2f} /{:>5.2f}",
+                                   r.llvmpipe->frame_ms.median, r.llvmpipe->frame_ms.min,
+                                   r.ratio(), r.ratio_min())
                      : std::string();
       if (!args.json)
         fmt::print("{:<10} {:>9} {:>7} {:>8.2f} /{:>7.2f} {:>9.2f} {:>9.2f} {:>9.2f} {:>11.2f} "
@@ -178,7 +182,7 @@ void run_bench(const BenchArgs& args) {
       nlohmann::json gl = nullptr;
       if (r.llvmpipe)
         gl = {{"frame_ms", st(r.llvmpipe->frame_ms)}, {"lp_num_threads", r.llvmpipe->threads},
-              {"ratio", r.ratio()}};
+              {"ratio", r.ratio()}, {"ratio_min", r.ratio_min()}};
       rows.push_back({{"scene", r.scene},
                       {"triangles", r.triangles},
                       {"threads", r.threads},

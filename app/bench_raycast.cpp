@@ -2,7 +2,7 @@
 //
 // At 1280x720, for 1 and 2 threads, over `repeats` runs (min and median):
 //   build    the Embree BVH build (rtcCommitScene), measured on its own
-//   vertex   the shared vertex stage (make_frame), on its own
+//   vertex   the shared vertex stage (Frame::update, into the last frame's arrays), on its own
 //   render   the full ray-cast render: rays, rtcIntersect16, the shared Phong fragment stage,
 //            every AOV into a Framebuffer kept from frame to frame; no file writes, no BVH
 //            build
@@ -90,13 +90,13 @@ SceneResult bench_one(const std::string& name, const BenchArgs& args) {
     options.shading = ShadingMode::Phong;
     options.threads = threads;
     std::vector<double> vertex, build, render, bare;
-    // The frame (vertex stage) is measured on its own, then kept for the renders.
-    std::unique_ptr<Frame> frame;
+    // The vertex stage is measured on its own (Frame::update into the arrays of the frame
+    // before, as in the raster benchmark), then the frame is kept for the renders.
+    auto frame = std::make_unique<Frame>(make_frame(scene, options));
     for (int r = 0; r < args.repeats; ++r) {
       const auto start = Clock::now();
-      auto f = std::make_unique<Frame>(make_frame(scene, options));
+      frame->update();
       vertex.push_back(seconds_since(start));
-      frame = std::move(f);
     }
     std::unique_ptr<raycast::EmbreeScene> embree;
     for (int r = 0; r < args.repeats; ++r) {
