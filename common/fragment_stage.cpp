@@ -137,7 +137,6 @@ class BatchShader {
     read_ = varyings_read(frame_.options.shading, o.uniforms);
   }
 
-  // The shader's outputs and what visibility found, for fragment i at pixel_of(i).
   // The shader's outputs and what visibility found, fragment i to pixel first + i.
   void write_run(int n, std::uint32_t first) {
     // (restrict: the tile's arrays and the batch's never overlap, so the loops vectorize.)
@@ -206,6 +205,21 @@ class BatchShader {
   VaryingsRead read_;
 };
 
+// Seed: "Framebuffer[i, j] <- <background color>", and every AOV's empty value, for the
+// tile's pixels [begin, end).
+void write_background(FramebufferTile& out, std::size_t begin, std::size_t end, vec4 background,
+                      bool aovs) {
+  std::fill(out.color.begin() + std::ptrdiff_t(begin), out.color.begin() + std::ptrdiff_t(end),
+            background);
+  if (!aovs) return;
+  for (std::size_t i = begin; i < end; ++i) {
+    out.z[i] = std::numeric_limits<float>::infinity();
+    out.object_id[i] = kBackground;
+    out.prim_id[i] = kBackground;
+    out.normal[i] = vec3(0.0f);
+  }
+}
+
 }  // namespace
 
 // lecture 04: color <- shader(A, i, j), once per pixel
@@ -231,15 +245,7 @@ void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Fra
       if (!hit.background()) {
         shader.add_run(row + x, end - x, std::uint32_t(row_start + x));
       } else {
-        // Seed: "Framebuffer[i, j] <- <background color>", and every AOV's empty value.
-        for (std::size_t i = row_start + x; i < row_start + end; ++i) {
-          out.color[i] = background;
-          if (!aovs) continue;
-          out.z[i] = std::numeric_limits<float>::infinity();
-          out.object_id[i] = kBackground;
-          out.prim_id[i] = kBackground;
-          out.normal[i] = vec3(0.0f);
-        }
+        write_background(out, row_start + x, row_start + end, background, aovs);
       }
       x = end;
     }

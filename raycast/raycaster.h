@@ -28,7 +28,7 @@
 
 namespace rayster::raycast {
 
-// The ray caster's tiles: 64x64 pixels, 16x16 Embree packets, the unit of work of one task
+// The ray caster's tiles: 64x64 pixels (256 packets of 4x4), the unit of work of one task
 // (measured: 16x16 tiles render mesh-100k about 7% slower, the per-tile work adding up).
 inline constexpr int kRaycastTileSize = 64;
 static_assert(kRaycastTileSize % kPacketSide == 0, "tiles are made of whole packets");
@@ -51,8 +51,8 @@ inline Ray cast_ray(const Frame& frame, int x, int y) {
   return ray;
 }
 
-// Finds the visible surface at every pixel of `tile` and writes it into `hits` (an image-sized
-// buffer): 4x4 packets through rtcIntersect16. A pixel's hit depends only on its packet, never
+// Finds the visible surface at every pixel of `tile` and writes it into `hits` (the image's
+// buffer, or one covering the tile: HitBuffer::cover): 4x4 packets through rtcIntersect16. A pixel's hit depends only on its packet, never
 // on the thread that traced it.
 void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits);
 
