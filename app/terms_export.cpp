@@ -70,8 +70,8 @@ void write_terms_exr(const Frame& frame, const HitBuffer& hits, const std::strin
   spec.attribute("compression", "zip");
   OIIO::ImageBuf image(spec);  // zero-initialized: the background is 0 in every term
   auto* px = static_cast<float*>(image.localpixels());
-  for (std::size_t i = 0; i < hits.hits.size(); ++i) {
-    const Hit& hit = hits.hits[i];
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    const Hit hit = hits[i];
     if (hit.background()) continue;
     const std::vector<vec3> terms = compare::hit_terms(frame, hit, texture);
     float* p = px + std::size_t(channels) * i;

@@ -69,15 +69,15 @@ class BatchShader {
       store(batch_.color_back, i, blend(a.color_back, b.color_back, c.color_back, w0, w1, w2));
   }
 
-  // Adds `n` consecutive pixels from `pixel` on, all hitting the same triangle (one row of
-  // it): the triangle's three vertices are read once, and each varying the program reads is
-  // blended for the whole run in a loop the compiler vectorizes.
-  void add_run(const Hit* hits, int n, std::uint32_t pixel) {
+  // Adds the `n` hits from element h of `hits` on, consecutive pixels from `pixel` on, all on
+  // the same triangle (one row of it): the triangle's three vertices are read once, and each
+  // varying the program reads is blended for the whole run in a loop the compiler vectorizes.
+  void add_run(const HitBuffer& hits, std::size_t h, int n, std::uint32_t pixel) {
     if (n < kShortRun) {
-      for (int j = 0; j < n; ++j) add(hits[j], pixel + std::uint32_t(j));
+      for (int j = 0; j < n; ++j) add(hits[h + std::size_t(j)], pixel + std::uint32_t(j));
       return;
     }
-    const std::int32_t object = hits[0].object, prim = hits[0].prim;
+    const std::int32_t object = hits.object[h], prim = hits.prim[h];
     while (n > 0) {
       if (object != object_ || batch_.full()) start_batch(object);
       const int first = batch_.count, m = std::min(n, kBatchSize - first);
@@ -86,16 +86,12 @@ class BatchShader {
       const Varyings& b = varyings_[tri[1]];
       const Varyings& c = varyings_[tri[2]];
       const std::int32_t front = !read_.facing || facing_[std::size_t(prim)].front_facing ? 1 : 0;
-      alignas(64) float w1[kBatchSize], w2[kBatchSize];
-      for (int j = 0; j < m; ++j) {
-        const int i = first + j;
-        batch_.pixel[i] = pixel + std::uint32_t(j);
-        batch_.prim[i] = prim;
-        batch_.depth[i] = hits[j].depth;
-        batch_.front[i] = front;
-        w1[j] = hits[j].b1;
-        w2[j] = hits[j].b2;
-      }
+      const float* w1 = hits.b1.data() + h;
+      const float* w2 = hits.b2.data() + h;
+      for (int j = 0; j < m; ++j) batch_.pixel[first + j] = pixel + std::uint32_t(j);
+      std::fill_n(batch_.prim + first, m, prim);
+      std::fill_n(batch_.front + first, m, front);
+      std::copy_n(hits.depth.data() + h, m, batch_.depth + first);
       // fragment_inputs' interpolation, for the varyings the program reads.
       if (read_.p_eye) blend_run(batch_.p_eye, first, m, a.p_eye, b.p_eye, c.p_eye, w1, w2);
       if (read_.n_eye) blend_run(batch_.n_eye, first, m, a.n_eye, b.n_eye, c.n_eye, w1, w2);
@@ -104,7 +100,7 @@ class BatchShader {
       if (read_.color_back)
         blend_run(batch_.color_back, first, m, a.color_back, b.color_back, c.color_back, w1, w2);
       batch_.count += m;
-      hits += m, n -= m, pixel += std::uint32_t(m);
+      h += std::size_t(m), n -= m, pixel += std::uint32_t(m);
     }
   }
 
@@ -235,15 +231,16 @@ void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Fra
   BatchShader shader(frame, out, aovs);
   const int width = tile.width();
   for (int y = tile.y0; y < tile.y1; ++y) {
-    const Hit* row = &hits.at(tile.x0, y);
+    const std::size_t row = hits.index(tile.x0, y);
+    const std::int32_t* object = hits.object.data() + row;
+    const std::int32_t* prim = hits.prim.data() + row;
     const std::size_t row_start = out.index(tile.x0, y);
     // The row as runs of pixels that see the same triangle (or the background).
     for (int x = 0; x < width;) {
-      const Hit& hit = row[x];
       int end = x + 1;
-      while (end < width && row[end].prim == hit.prim && row[end].object == hit.object) ++end;
-      if (!hit.background()) {
-        shader.add_run(row + x, end - x, std::uint32_t(row_start + x));
+      while (end < width && prim[end] == prim[x] && object[end] == object[x]) ++end;
+      if (object[x] != kBackground) {
+        shader.add_run(hits, row + std::size_t(x), end - x, std::uint32_t(row_start + x));
       } else {
         write_background(out, row_start + x, row_start + end, background, aovs);
       }

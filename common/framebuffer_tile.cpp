@@ -71,7 +71,11 @@ void store_tile(const FramebufferTile& t, Framebuffer& fb) {
 
 void store_hits(const HitBuffer& from, HitBuffer& to) {
   const Tile t{from.x0, from.y0, from.x0 + from.width, from.y0 + from.height};
-  store_rows(from.hits.data(), t, to.hits.data(), to.width);
+  store_rows(from.depth.data(), t, to.depth.data(), to.width);
+  store_rows(from.object.data(), t, to.object.data(), to.width);
+  store_rows(from.prim.data(), t, to.prim.data(), to.width);
+  store_rows(from.b1.data(), t, to.b1.data(), to.width);
+  store_rows(from.b2.data(), t, to.b2.data(), to.width);
   fence_streaming_stores();
 }
 

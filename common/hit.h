@@ -24,21 +24,43 @@ struct Hit {
 // One Hit per pixel, row by row from the top (the visibility buffer): of the whole image, or of
 // one tile (the renderers find a tile's hits into a small buffer and shade them from there,
 // while they are in cache). It covers pixels [x0, x0 + width) x [y0, y0 + height).
+//
+// Stored as one array per field (structure of arrays), so that a renderer writes, and the
+// fragment stage reads, a row of depths or weights as contiguous floats, in vector
+// instructions; at() and set() give and take whole Hits.
 struct HitBuffer {
   int width = 0, height = 0;
-  int x0 = 0, y0 = 0;  // the pixel of hits[0]: (0, 0) for the whole image
-  std::vector<Hit> hits;
+  int x0 = 0, y0 = 0;  // the pixel of element 0: (0, 0) for the whole image
+  std::vector<float> depth;
+  std::vector<std::int32_t> object, prim;
+  std::vector<float> b1, b2;
 
   HitBuffer() = default;
-  HitBuffer(int w, int h) : width(w), height(h), hits(std::size_t(w) * h) {}
+  // w x h pixels from (0, 0), every one background.
+  HitBuffer(int w, int h) : width(w), height(h) { resize(size(), Hit{}); }
   // Covers the w x h pixels from (x, y) on, keeping the storage; the contents are unspecified.
   void cover(int x, int y, int w, int h) {
     x0 = x, y0 = y, width = w, height = h;
-    if (hits.size() < std::size_t(w) * h) hits.resize(std::size_t(w) * h);
+    if (depth.size() < size()) resize(size(), Hit{});
   }
+  std::size_t size() const { return std::size_t(width) * std::size_t(height); }
   std::size_t index(int x, int y) const { return std::size_t(y - y0) * width + (x - x0); }
-  Hit& at(int x, int y) { return hits[index(x, y)]; }
-  const Hit& at(int x, int y) const { return hits[index(x, y)]; }
+  Hit operator[](std::size_t i) const { return {depth[i], object[i], prim[i], b1[i], b2[i]}; }
+  Hit at(int x, int y) const { return (*this)[index(x, y)]; }
+  void set(std::size_t i, const Hit& h) {
+    depth[i] = h.depth, object[i] = h.object, prim[i] = h.prim, b1[i] = h.b1, b2[i] = h.b2;
+  }
+  void set(int x, int y, const Hit& h) { set(index(x, y), h); }
+  bool operator==(const HitBuffer& o) const {
+    return width == o.width && height == o.height && x0 == o.x0 && y0 == o.y0 &&
+           depth == o.depth && object == o.object && prim == o.prim && b1 == o.b1 && b2 == o.b2;
+  }
+
+ private:
+  void resize(std::size_t n, const Hit& h) {
+    depth.resize(n, h.depth), object.resize(n, h.object), prim.resize(n, h.prim);
+    b1.resize(n, h.b1), b2.resize(n, h.b2);
+  }
 };
 
 }  // namespace rayster

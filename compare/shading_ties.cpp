@@ -36,7 +36,7 @@ std::size_t find_shading_ties(Classification& classes, const ColorDifference& di
   std::size_t found = 0;
   for (std::size_t i = 0; i < classes.pixel_count(); ++i) {
     if (classes.detail[i] != Detail::SameTriangle || !(d[i] > tol.max_color_diff)) continue;
-    const double s = hit_separation_px(frame_a, hits_a.hits[i], frame_b, hits_b.hits[i]);
+    const double s = hit_separation_px(frame_a, hits_a[i], frame_b, hits_b[i]);
     if (!(s <= tol.shading_tie_px)) continue;
     classes.reclassify(i, Detail::ShadingTie);
     classes.distance_px[i] = float(s);

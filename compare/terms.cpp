@@ -105,8 +105,8 @@ TermDifference term_differences(const Frame& frame_a, const HitBuffer& hits_a,
         std::fill(p, p + channels, 0.0f);
         continue;
       }
-      const std::vector<vec3> ta = hit_terms(frame_a, hits_a.hits[i], texture);
-      const std::vector<vec3> tb = hit_terms(frame_b, hits_b.hits[i], texture);
+      const std::vector<vec3> ta = hit_terms(frame_a, hits_a[i], texture);
+      const std::vector<vec3> tb = hit_terms(frame_b, hits_b[i], texture);
       for (int c = 0; c < channels; ++c) {
         const vec3 d = glm::abs(ta[std::size_t(c)] - tb[std::size_t(c)]);
         p[c] = std::max(d.x, std::max(d.y, d.z));

@@ -70,20 +70,20 @@ void Rasterizer::run(const Frame& frame, bool shade) {
             const Tile& tile = bins.tiles[t];
             state.clear(tile, options_.count_coverage);                // Z-buffer <- FAR
             draw_bin(frame, geometry_, bins.bin(t), options_, state);  // stages 6, 8, 9
-            // Stage 10 into the tile's own hits (in cache for stage 11), or straight into the
-            // image's when there is nothing to shade.
-            HitBuffer& hits = shade ? state.hits : hits_;
-            if (shade) hits.cover(tile.x0, tile.y0, tile.width(), tile.height());
+            // Stage 10 into the tile's own hits (in cache for stage 11), stored into the
+            // image's below when they are kept.
+            HitBuffer& hits = state.hits;
+            hits.cover(tile.x0, tile.y0, tile.width(), tile.height());
             resolve_tile(state, frame.options.interp, hits);  // stage 10
             if (options_.count_coverage)
               for (int y = tile.y0; y < tile.y1; ++y)
                 std::copy_n(state.coverage + (y - tile.y0) * TileState::kSide, tile.width(),
                             coverage_.begin() + std::ptrdiff_t(std::size_t(y) * width + tile.x0));
+            if (keep_hits) store_hits(hits, hits_);
             if (!shade) continue;
             // Stage 11 (shared) writes every pixel of the tile, the background's clear values
             // included, so the framebuffer is reused from frame to frame without clearing.
             shade_tile(frame, hits, tile, fb_);
-            if (keep_hits) store_hits(hits, hits_);
           }
         });
   });

@@ -44,7 +44,15 @@ void resolve_tile(const TileState& state, Interpolation interp, HitBuffer& hits)
   const bool perspective = interp == Interpolation::Perspective;
   for (int y = t.y0; y < t.y1; ++y) {
     const std::int32_t* winner = state.winner + (y - t.y0) * TileState::kSide;
-    Hit* out = &hits.at(t.x0, y);
+    const std::size_t row = hits.index(t.x0, y);
+    float* __restrict depth = hits.depth.data() + row;
+    std::int32_t* __restrict object = hits.object.data() + row;
+    std::int32_t* __restrict prim = hits.prim.data() + row;
+    float* __restrict b1 = hits.b1.data() + row;
+    float* __restrict b2 = hits.b2.data() + row;
+    const auto put = [&](int k, const Hit& h) {
+      depth[k] = h.depth, object[k] = h.object, prim[k] = h.prim, b1[k] = h.b1, b2[k] = h.b2;
+    };
     const int n = t.width();
     // Runs of pixels won by the same triangle (long ones on big triangles): the same
     // arithmetic as resolve_hit, pixel by pixel, in a loop the compiler can vectorize.
@@ -53,18 +61,17 @@ void resolve_tile(const TileState& state, Interpolation interp, HitBuffer& hits)
       int j = i + 1;
       while (j < n && winner[j] == w) ++j;
       if (w < 0) {
-        std::fill(out + i, out + j, Hit{});
+        for (int k = i; k < j; ++k) put(k, Hit{});
       } else {
         const ResolveSetup& s = state.drawn[std::size_t(w)];
         if (j - i < kShortRun) {  // a few pixels of a small triangle: one at a time
-          for (int k = i; k < j; ++k) out[k] = resolve_hit(s, interp, t.x0 + k, y);
+          for (int k = i; k < j; ++k) put(k, resolve_hit(s, interp, t.x0 + k, y));
           i = j;
           continue;
         }
         const double py = y + kPixelCenter - s.oy;
-        float depth[TileState::kSide], b1[TileState::kSide], b2[TileState::kSide];
-        const int x0 = t.x0 + i;
-        for (int k = 0; k < j - i; ++k) {
+        const int x0 = t.x0;
+        for (int k = i; k < j; ++k) {
           const double px = (x0 + k) + kPixelCenter - s.ox;
           const double inv_w = s.inv_w.v0 + s.inv_w.dx * px + s.inv_w.dy * py;
           const double rw = 1.0 / inv_w;
@@ -73,7 +80,8 @@ void resolve_tile(const TileState& state, Interpolation interp, HitBuffer& hits)
           b1[k] = float((s.b1.v0 + s.b1.dx * px + s.b1.dy * py) * scale);
           b2[k] = float((s.b2.v0 + s.b2.dx * px + s.b2.dy * py) * scale);
         }
-        for (int k = 0; k < j - i; ++k) out[i + k] = {depth[k], s.ref.object, s.ref.prim, b1[k], b2[k]};
+        std::fill(object + i, object + j, s.ref.object);
+        std::fill(prim + i, prim + j, s.ref.prim);
       }
       i = j;
     }

@@ -17,11 +17,11 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   // [tnear, tfar], shrinking tfar as it goes.)
   // lecture 01: select nearest intersection
   const auto record = [&](int x, int y, const RTCRayHit16& packet, int i) {
-    Hit& hit = hits.at(x, y);
     if (missed(packet, i)) {
-      hit = Hit{};  // background
+      hits.set(x, y, Hit{});  // background
       return;
     }
+    Hit hit;
     hit.depth = packet.ray.tfar[i];                    // t is the eye depth (the direction's scale)
     hit.object = std::int32_t(packet.hit.geomID[i]);  // geomID = objectID
     hit.prim = std::int32_t(packet.hit.primID[i]);    // primID = triangle in mesh order
@@ -29,6 +29,7 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
     // lecture 09: perspective-correct by nature
     hit.b1 = packet.hit.u[i];  // Embree's u: the weight of vertex 1
     hit.b2 = packet.hit.v[i];  // Embree's v: the weight of vertex 2
+    hits.set(x, y, hit);
   };
   trace_packets(scene.handle(), tile, ray_of, record);
 }

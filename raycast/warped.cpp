@@ -96,9 +96,9 @@ void trace_tile_warped(const WarpedScene& scene, const Tile& tile, HitBuffer& hi
   // Intersect with each (warped) object; keep the nearest: the smallest z_ndc, which is the
   // smallest eye depth, because the warp keeps the order along every ray.
   const auto record = [&](int x, int y, const RTCRayHit16& packet, int i) {
-    hits.at(x, y) = missed(packet, i) ? Hit{}  // background
-                                      : scene.hit(packet.hit.geomID[i], packet.hit.primID[i],
-                                                  packet.hit.u[i], packet.hit.v[i]);
+    hits.set(x, y, missed(packet, i) ? Hit{}  // background
+                                     : scene.hit(packet.hit.geomID[i], packet.hit.primID[i],
+                                                 packet.hit.u[i], packet.hit.v[i]));
   };
   trace_packets(scene.handle(), tile, ray_of, record);
 }

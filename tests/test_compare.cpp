@@ -453,16 +453,19 @@ TEST_CASE("a colour jump at one and the same point is a shading tie, at two poin
   Framebuffer b = framebuffer_of_truth();
   HitBuffer ha(kSize, kSize), hb(kSize, kSize);
   for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) ha.at(x, y) = hb.at(x, y) = truth(x, y);
+    for (int x = 0; x < kSize; ++x) {
+      ha.set(x, y, truth(x, y));
+      hb.set(x, y, truth(x, y));
+    }
   // Pixel (2, 5) on T0: both hits at the same barycentrics, but b's colour jumped (as at a
   // texel boundary under nearest filtering).
-  ha.at(2, 5).b1 = hb.at(2, 5).b1 = 0.2f;
-  ha.at(2, 5).b2 = 0.3f;
-  hb.at(2, 5).b2 = 0.3f + 1e-7f;
+  ha.b1[ha.index(2, 5)] = hb.b1[hb.index(2, 5)] = 0.2f;
+  ha.b2[ha.index(2, 5)] = 0.3f;
+  hb.b2[hb.index(2, 5)] = 0.3f + 1e-7f;
   b.color[b.index(2, 5)].x = 0.9f;
   // Pixel (3, 5): the same jump, but b's point is a pixel away: a real difference.
-  ha.at(3, 5).b1 = 0.2f;
-  hb.at(3, 5).b1 = 0.4f;
+  ha.b1[ha.index(3, 5)] = 0.2f;
+  hb.b1[hb.index(3, 5)] = 0.4f;
   b.color[b.index(3, 5)].x = 0.9f;
   CHECK(hit_separation_px(frame, ha.at(2, 5), frame, hb.at(2, 5)) < 1e-5);
   CHECK(hit_separation_px(frame, ha.at(3, 5), frame, hb.at(3, 5)) > 0.5);

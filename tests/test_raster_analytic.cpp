@@ -257,7 +257,8 @@ TEST_CASE("a triangle entirely behind the eye draws nothing", "[raster]") {
                                            {{0, 1, 2}}),
                                  cam, 64, 48);
   const HitBuffer hits = rasterize(scene, Interpolation::Perspective);
-  CHECK(std::all_of(hits.hits.begin(), hits.hits.end(), [](const Hit& h) { return h.background(); }));
+  CHECK(std::all_of(hits.object.begin(), hits.object.end(),
+                    [](std::int32_t object) { return object == kBackground; }));
 }
 
 TEST_CASE("a huge triangle reaching past the guard band still covers exactly the pixels of its rays",

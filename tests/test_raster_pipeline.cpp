@@ -29,11 +29,6 @@ Framebuffer render_with_threads(const Scene& scene, RenderOptions options, int t
   return raster::render(frame, ro, hits);
 }
 
-bool same_hits(const HitBuffer& a, const HitBuffer& b) {
-  if (a.width != b.width || a.height != b.height) return false;
-  return std::memcmp(a.hits.data(), b.hits.data(), a.hits.size() * sizeof(Hit)) == 0;
-}
-
 template <class T>
 bool same_bytes(const AovArray<T>& a, const AovArray<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
@@ -85,7 +80,7 @@ TEST_CASE("the rasterizer's framebuffer is identical for 1 and 2 threads", "[ras
       HitBuffer h1, h2;
       const Framebuffer one = render_with_threads(scene, options, 1, ro, &h1);
       const Framebuffer two = render_with_threads(scene, options, 2, ro, &h2);
-      CHECK(same_hits(h1, h2));
+      CHECK(h1 == h2);
       CHECK(same_framebuffer(one, two));
     }
   }

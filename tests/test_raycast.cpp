@@ -233,15 +233,15 @@ TEST_CASE("surfaces nearer than near or beyond far are absent", "[raycast]") {
   SECTION("with only those two, every pixel is background") {
     const Frame frame = make_frame(scene, options());
     const HitBuffer hits = raycast::raycast(frame, quiet());
-    for (const Hit& hit : hits.hits) REQUIRE(hit.background());
+    for (std::size_t i = 0; i < hits.size(); ++i) REQUIRE(hits[i].background());
   }
   SECTION("a surface between them is what every pixel sees") {
     add_object(scene, "between", facing_square(5.0f, -20, 20, -20, 20));
     const Frame frame = make_frame(scene, options());
     const HitBuffer hits = raycast::raycast(frame, quiet());
-    for (const Hit& hit : hits.hits) {
-      REQUIRE(hit.object == 2);
-      REQUIRE(hit.depth == Approx(5.0f).epsilon(1e-5));
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+      REQUIRE(hits[i].object == 2);
+      REQUIRE(hits[i].depth == Approx(5.0f).epsilon(1e-5));
     }
   }
   SECTION("just inside near and just inside far are kept") {
@@ -374,7 +374,7 @@ TEST_CASE("with --cull back the explainer marks back faces culled and the neares
     CHECK(e.render_hit.object == 1);
     CHECK(e.matches_render);
     const HitBuffer hits = raycast::raycast(frame, quiet());
-    for (const Hit& hit : hits.hits) REQUIRE(hit.object == 1);
+    for (std::size_t i = 0; i < hits.size(); ++i) REQUIRE(hits[i].object == 1);
   }
 }
 

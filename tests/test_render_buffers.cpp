@@ -34,10 +34,6 @@ bool same_bytes(const V& a, const V& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
 }
 
-bool same_hits(const HitBuffer& a, const HitBuffer& b) {
-  return a.width == b.width && a.height == b.height && same_bytes(a.hits, b.hits);
-}
-
 // Every pixel of `fb` against the one-fragment path at its hit (or the clear values).
 void check_against_shade_hit(const Frame& frame, const HitBuffer& hits, const Framebuffer& fb) {
   const vec4 background(frame.scene->image.background, 0.0f);
@@ -83,7 +79,7 @@ TEST_CASE("the ray caster's tile buffers: every AOV, the colour only, the kept h
   raycast::Raycaster all;
   const Framebuffer& fb = all.render(embree, ro);
   REQUIRE(fb.has_aovs());
-  CHECK(same_hits(all.hits(), direct));  // stored tile by tile from the tile buffers
+  CHECK(all.hits() == direct);  // stored tile by tile from the tile buffers
   check_against_shade_hit(frame, direct, fb);
 
   ro.aovs = false;
@@ -93,7 +89,7 @@ TEST_CASE("the ray caster's tile buffers: every AOV, the colour only, the kept h
   CHECK_FALSE(c.has_aovs());
   CHECK(c.z.empty());
   CHECK(same_bytes(c.color, fb.color));
-  CHECK(colour.hits().hits.empty());
+  CHECK(colour.hits().size() == 0);
   // A colour-only framebuffer has no EXR to give.
   CHECK_THROWS_AS(write_exr(c, (std::filesystem::temp_directory_path() / "never.exr").string()),
                   std::logic_error);
@@ -115,7 +111,7 @@ TEST_CASE("the rasterizer's tile buffers: every AOV, the colour only, the kept h
   raster::Rasterizer all;
   const Framebuffer& fb = all.render(frame);
   REQUIRE(fb.has_aovs());
-  CHECK(same_hits(all.hits(), direct));
+  CHECK(all.hits() == direct);
   check_against_shade_hit(frame, direct, fb);
 
   raster::RasterOptions ro;
@@ -125,7 +121,7 @@ TEST_CASE("the rasterizer's tile buffers: every AOV, the colour only, the kept h
   const Framebuffer& c = colour.render(frame);
   CHECK_FALSE(c.has_aovs());
   CHECK(same_bytes(c.color, fb.color));
-  CHECK(colour.hits().hits.empty());
+  CHECK(colour.hits().size() == 0);
 }
 
 TEST_CASE("Frame::update reruns the vertex stage into the last frame's arrays", "[vertex_stage]") {
