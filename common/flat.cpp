@@ -43,7 +43,8 @@ void fragment_shader(FragmentBatch& f, const Uniforms& u) {
   for (int i = 0; i < f.count; ++i) {
     const TriangleOut& t = f.object->triangles[std::size_t(f.prim[i])];
     for (int k = 0; k < 4; ++k) f.out_color[k][i] = t.flat_color[k];
-    for (int k = 0; k < 3; ++k) f.out_n[k][i] = t.face_normal[k];
+    if (f.normal_aov)
+      for (int k = 0; k < 3; ++k) f.out_n[k][i] = t.face_normal[k];
   }
   modulate_texture(f, *u.material);
 }

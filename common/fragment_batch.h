@@ -21,11 +21,14 @@ inline constexpr int kBatchSize = 256;  // fragments shaded together
 struct VaryingsRead {
   bool p_eye = false, n_eye = false, uv = false, color = false, color_back = false;
   bool facing = false;  // which side of its triangle a fragment is on (two-sided lighting)
+  // n_eye is read only to write the N AOV (Gouraud): not needed for a colour-only render.
+  bool n_eye_only_for_normal_aov = false;
 };
 
 struct FragmentBatch {
   const ShadedObject* object = nullptr;  // every fragment of the batch is of this object
   int count = 0;
+  bool normal_aov = true;  // out_n is written to the N AOV; false: programs may skip it
 
   // Where each fragment goes and what visibility found there.
   alignas(64) std::uint32_t pixel[kBatchSize];  // where it goes (FramebufferTile::index)

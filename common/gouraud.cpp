@@ -53,7 +53,7 @@ FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u) {
 // blended colour, then the texture.
 void fragment_shader(FragmentBatch& f, const Uniforms& u) {
   const bool two_side = u.light_model->two_side;
-  normalize_normals(f, two_side);
+  if (f.normal_aov) normalize_normals(f, two_side);  // for the N AOV only
   for (int k = 0; k < 4; ++k) {
     for (int i = 0; i < f.count; ++i) {
       const bool back = two_side && !f.front[i];
@@ -68,6 +68,7 @@ void fragment_shader(FragmentBatch& f, const Uniforms& u) {
 VaryingsRead varyings_read(const Uniforms& u) {
   VaryingsRead read;
   read.n_eye = read.color = true;
+  read.n_eye_only_for_normal_aov = true;
   read.color_back = read.facing = u.light_model->two_side;
   read.uv = u.material->texture != nullptr;
   return read;

@@ -100,7 +100,7 @@ TEST_CASE("the ray caster's tile buffers: every AOV, the colour only, the kept h
 TEST_CASE("the rasterizer's tile buffers: every AOV, the colour only, the kept hits",
           "[raster][fragment_stage]") {
   const auto [w, h] = GENERATE(std::pair{37, 23}, std::pair{130, 70}, std::pair{64, 64});
-  const ShadingMode mode = GENERATE(ShadingMode::Gouraud, ShadingMode::Phong);
+  const ShadingMode mode = GENERATE(ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong);
   INFO(w << "x" << h << " " << to_string(mode));
   const Scene scene = scene_at("lights.json", w, h);
   RenderOptions options;
