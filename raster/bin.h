@@ -1,6 +1,6 @@
 // bin.h: stage 7, binning, with stages 2-5 run over the whole frame in front of it.
 //
-// The image is cut into 64x64 tiles; every triangle is appended to the bin of each tile its
+// The image is cut into 128x128 tiles; every triangle is appended to the bin of each tile its
 // bounding box touches, in submission order (object by object, primID by primID). Each tile is
 // then drawn by one task (raster.h), which visits its bin in that order: the z-buffer sees the
 // triangles in the same order whatever the thread count, so the result is identical for any

@@ -16,7 +16,7 @@
 //                                  Camera::ndc_to_window: image x, y (y down), depth in [0, 1]
 //   6  triangle setup              setup_triangle (setup.h)                WindowTriangle -> TriangleSetup
 //                                  edge functions, fill rule, planes for z, 1/w, b/w
-//   7  binning                     bin_frame (bin.h)                       Frame -> Bins (64x64 tiles)
+//   7  binning                     bin_frame (bin.h)                       Frame -> Bins (128x128 tiles)
 //   8  rasterization               rasterize_in_tile (rasterize.h)         TriangleSetup x Tile -> fragments
 //                                  "during rasterization, the z value can be computed
 //                                  incrementally (fast!)": edge values and z by exact steps

@@ -1,9 +1,9 @@
 // raster.h: the rasterizer, stages 2-12 of pipeline.h over a whole frame:
 //
-//   bin_frame                      stages 2-7: assemble, clip, divide, viewport, bin
-//   per 64x64 tile, in parallel:   stage 6 setup, 8 rasterize, 9 depth test (draw_bin),
-//                                  stage 10 resolve, then stage 11 shade (common/) while the
-//                                  tile is still in cache
+//   bin_frame                        stages 2-7: assemble, clip, divide, viewport, bin
+//   per 128x128 tile, in parallel:   stage 6 setup, 8 rasterize, 9 depth test (draw_bin),
+//                                    stage 10 resolve, then stage 11 shade (common/) while the
+//                                    tile is still in cache
 //
 // The seed's z-buffer loop "for each triangle A: for each pixel (i, j) in A" becomes "for each
 // tile: for each triangle A in the tile's bin: for each pixel (i, j) of A in the tile"; the

@@ -29,7 +29,7 @@ struct CornerValues {
   c.z = s.at(s.z, cx, cy);
   // With 24-bit steps, (small integer) * step is exact in double, so every z below is one
   // rounding of an exact sum, whichever instructions compute it. The change to the plane is
-  // below float resolution over a 64-pixel tile.
+  // below float resolution over a 128-pixel tile.
   c.zdx = double(float(s.z.dx));
   c.zdy = double(float(s.z.dy));
   return c;

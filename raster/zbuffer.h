@@ -43,7 +43,7 @@ inline bool depth_test_passes(float fragment_depth, float stored_depth) {
 }
 
 // The rasterizer's tiles: triangles are binned to these and each is drawn by one task.
-inline constexpr int kBinTileSize = 64;
+inline constexpr int kBinTileSize = 128;
 
 // What stage 10 needs of a drawn triangle: its name and the planes of 1/w and the weights.
 struct ResolveSetup {

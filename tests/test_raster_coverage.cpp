@@ -1,6 +1,6 @@
 // Tier 1, fragment-exact: which pixels a triangle covers, worked out by hand (dyadic
 // coordinates, so every expected value is exact), through the rasterizer's own stages
-// (setup_triangle, then rasterize_in_tile on every 64x64 tile of the box, counting fragments).
+// (setup_triangle, then rasterize_in_tile on every 128x128 tile of the box, counting fragments).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
