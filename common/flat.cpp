@@ -50,7 +50,7 @@ void fragment_shader(FragmentBatch& f, const Uniforms& u) {
 }
 
 // Flat reads only the texture coordinates (if textured): colour and normal are per triangle.
-VaryingsRead varyings_read(const Uniforms& u) {
+VaryingsRead varyings_read(const Uniforms& u, bool /*normal_aov*/) {
   VaryingsRead read;
   read.uv = u.material->texture != nullptr;
   return read;

@@ -13,8 +13,9 @@ TriangleOut triangle_stage(const Varyings& a, const Varyings& b, const Varyings&
                            const Uniforms& u);
 // color <- the triangle's colour, modulated by the texture.
 FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u);
-// The same fragment shader over a batch of fragments (the render path), and what it reads.
+// The same fragment shader over a batch of fragments (the render path), and what it reads
+// (normal_aov: the shading normal is written to the N AOV).
 void fragment_shader(FragmentBatch& batch, const Uniforms& u);
-VaryingsRead varyings_read(const Uniforms& u);
+VaryingsRead varyings_read(const Uniforms& u, bool normal_aov);
 
 }  // namespace rayster::flat

@@ -21,8 +21,6 @@ inline constexpr int kBatchSize = 256;  // fragments shaded together
 struct VaryingsRead {
   bool p_eye = false, n_eye = false, uv = false, color = false, color_back = false;
   bool facing = false;  // which side of its triangle a fragment is on (two-sided lighting)
-  // n_eye is read only to write the N AOV (Gouraud): not needed for a colour-only render.
-  bool n_eye_only_for_normal_aov = false;
 };
 
 struct FragmentBatch {

@@ -130,9 +130,8 @@ class BatchShader {
     triangles_ = o.object->mesh.triangles.data();
     varyings_ = o.varyings.data();
     facing_ = o.triangles.data();
-    read_ = varyings_read(frame_.options.shading, o.uniforms);
+    read_ = varyings_read(frame_.options.shading, o.uniforms, aovs_);
     batch_.normal_aov = aovs_;
-    if (!aovs_ && read_.n_eye_only_for_normal_aov) read_.n_eye = false;
   }
 
   // The shader's outputs and what visibility found, fragment i to pixel first + i.

@@ -64,11 +64,11 @@ void fragment_shader(FragmentBatch& f, const Uniforms& u) {
 }
 
 // Gouraud reads the blended colours (the back one, and the facing, only with two_side), the
-// normal for the N AOV, and the texture coordinates if textured.
-VaryingsRead varyings_read(const Uniforms& u) {
+// normal only for the N AOV, and the texture coordinates if textured.
+VaryingsRead varyings_read(const Uniforms& u, bool normal_aov) {
   VaryingsRead read;
-  read.n_eye = read.color = true;
-  read.n_eye_only_for_normal_aov = true;
+  read.color = true;
+  read.n_eye = normal_aov;
   read.color_back = read.facing = u.light_model->two_side;
   read.uv = u.material->texture != nullptr;
   return read;

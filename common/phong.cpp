@@ -53,8 +53,8 @@ void fragment_shader(FragmentBatch& f, const Uniforms& u) {
 }
 
 // Phong reads the eye-space point and normal (the facing with two_side, the texture coordinates
-// if textured).
-VaryingsRead varyings_read(const Uniforms& u) {
+// if textured); the normal is lit with, so it is read whether or not the N AOV is written.
+VaryingsRead varyings_read(const Uniforms& u, bool /*normal_aov*/) {
   VaryingsRead read;
   read.p_eye = read.n_eye = true;
   read.facing = u.light_model->two_side;  // a back face flips N

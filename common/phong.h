@@ -16,8 +16,9 @@ TriangleOut triangle_stage(const Varyings& a, const Varyings& b, const Varyings&
                            const Uniforms& u);
 // N <- normalize(n_e^p) (negated on a back face with two_side), lit at v_e^p, textured.
 FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u);
-// The same fragment shader over a batch of fragments (the render path), and what it reads.
+// The same fragment shader over a batch of fragments (the render path), and what it reads
+// (normal_aov: the shading normal is written to the N AOV).
 void fragment_shader(FragmentBatch& batch, const Uniforms& u);
-VaryingsRead varyings_read(const Uniforms& u);
+VaryingsRead varyings_read(const Uniforms& u, bool normal_aov);
 
 }  // namespace rayster::phong

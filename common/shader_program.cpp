@@ -84,16 +84,16 @@ FragmentOut run_fragment_shader(ShadingMode mode, const FragmentIn& in, const Un
   return phong::fragment_shader(in, u);  // not reached
 }
 
-VaryingsRead varyings_read(ShadingMode mode, const Uniforms& u) {
+VaryingsRead varyings_read(ShadingMode mode, const Uniforms& u, bool normal_aov) {
   switch (mode) {
     case ShadingMode::Flat:
-      return flat::varyings_read(u);
+      return flat::varyings_read(u, normal_aov);
     case ShadingMode::Gouraud:
-      return gouraud::varyings_read(u);
+      return gouraud::varyings_read(u, normal_aov);
     case ShadingMode::Phong:
-      return phong::varyings_read(u);
+      return phong::varyings_read(u, normal_aov);
   }
-  return phong::varyings_read(u);  // not reached
+  return phong::varyings_read(u, normal_aov);  // not reached
 }
 
 void run_vertex_shader(ShadingMode mode, std::span<const VertexIn> in, std::span<VertexOut> out,

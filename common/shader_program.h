@@ -92,8 +92,9 @@ struct VaryingsRead;
 inline constexpr std::size_t kVertexRun = 256;  // at most this many vertices per call
 void run_vertex_shader(ShadingMode mode, std::span<const VertexIn> in, std::span<VertexOut> out,
                        const Uniforms& u);
-// Which varyings the program's fragment shader reads (the fragment stage interpolates those).
-VaryingsRead varyings_read(ShadingMode mode, const Uniforms& u);
+// Which varyings the program's fragment shader reads (the fragment stage interpolates those);
+// normal_aov: whether the shading normal is written to the N AOV (colour-only renders: not).
+VaryingsRead varyings_read(ShadingMode mode, const Uniforms& u, bool normal_aov);
 void run_fragment_shader(ShadingMode mode, FragmentBatch& batch, const Uniforms& u);
 // Batch steps the programs share: out_n <- normalize_or_zero(n_e^p), negated on back faces
 // when `flip_backs`; and GL_MODULATE of out_color by the texture at uv.

@@ -75,19 +75,13 @@ def main(ctx):
             ax0.plot([d], [ndc_y * tan_half * d], "o", color=color, ms=4, mec="k", mew=0.5)
             ax1.plot([z_end], [ndc_y], "o", color=color, ms=4, mec="k", mew=0.5)
     ax0.plot([0], [0], "k^", ms=9, label="eye")
-    ax0.set_xlim(-0.3, 12)
-    ax0.set_ylim(-2.2, 2.2)
-    ax0.set_aspect("equal")
-    ax0.set_xlabel("eye depth d = -z_eye")
-    ax0.set_ylabel("y_eye")
-    ax0.set_title("Before the warp: eye space\n(rays of one image column converge on the eye)")
+    ax0.set(xlim=(-0.3, 12), ylim=(-2.2, 2.2), aspect="equal", xlabel="eye depth d = -z_eye",
+            ylabel="y_eye",
+            title="Before the warp: eye space\n(rays of one image column converge on the eye)")
     ax0.legend(loc="lower right", fontsize=8, ncol=2)
-    ax1.set_xlim(-1.25, 1.15)
-    ax1.set_ylim(-1.6, 1.6)
-    ax1.set_aspect("equal")
-    ax1.set_xlabel("z_ndc (depth after the divide)")
-    ax1.set_ylabel("y_ndc")
-    ax1.set_title("After the warp: NDC = clip / w\n(the same rays are parallel)")
+    ax1.set(xlim=(-1.25, 1.15), ylim=(-1.6, 1.6), aspect="equal",
+            xlabel="z_ndc (depth after the divide)", ylabel="y_ndc",
+            title="After the warp: NDC = clip / w\n(the same rays are parallel)")
     ctx.save(fig, "02/before_after.png")
 
     help_text = ctx.rayster("raycast", "--help")

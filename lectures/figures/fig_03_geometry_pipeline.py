@@ -44,12 +44,8 @@ def main(ctx):
     a_world.annotate("", (center[0], center[2]), (eye[0], eye[2]),
                      arrowprops=dict(arrowstyle="->", color="k"))
     a_world.plot([v["world"][0]], [v["world"][2]], **mark)
-    a_world.set_xlim(-5.5, 5.5)
-    a_world.set_ylim(7, -5.5)
-    a_world.set_aspect("equal")
-    a_world.set_xlabel("x_world")
-    a_world.set_ylabel("z_world")
-    a_world.set_title("world space, from above\n(model matrix applied)")
+    a_world.set(xlim=(-5.5, 5.5), ylim=(7, -5.5), aspect="equal", xlabel="x_world",
+                ylabel="z_world", title="world space, from above\n(model matrix applied)")
 
     # Eye space, from the side.
     tan_half = math.tan(math.radians(cam["fovy"]) / 2)
@@ -59,24 +55,17 @@ def main(ctx):
     a_eye.plot([0, 13], [0, -13 * tan_half], "k--", lw=0.8)
     a_eye.plot([0], [0], "k^", ms=9)
     a_eye.plot([-v["eye"][2]], [v["eye"][1]], **mark)
-    a_eye.set_xlim(-0.3, 13)
-    a_eye.set_ylim(-3, 3)
-    a_eye.set_aspect("equal")
-    a_eye.set_xlabel("eye depth d = -z_eye")
-    a_eye.set_ylabel("y_eye")
-    a_eye.set_title("eye space, from the side\n(view matrix: the eye at the origin, looking down -z)")
+    a_eye.set(xlim=(-0.3, 13), ylim=(-3, 3), aspect="equal", xlabel="eye depth d = -z_eye",
+              ylabel="y_eye",
+              title="eye space, from the side\n(view matrix: the eye at the origin, looking down -z)")
 
     # NDC, seen from the front (what the image will show).
     for obj, color in zip(geo["objects"], colors):
         outline(a_ndc, obj, "ndc", 0, 1, color)
     a_ndc.add_patch(plt.Rectangle((-1, -1), 2, 2, fill=False, ec="k", ls="--"))
     a_ndc.plot([v["ndc"][0]], [v["ndc"][1]], **mark)
-    a_ndc.set_xlim(-1.3, 1.3)
-    a_ndc.set_ylim(-1.3, 1.3)
-    a_ndc.set_aspect("equal")
-    a_ndc.set_xlabel("x_ndc")
-    a_ndc.set_ylabel("y_ndc")
-    a_ndc.set_title(f"NDC = clip / w, from the front\n(z_ndc of the star = {v['ndc'][2]:.4f})")
+    a_ndc.set(xlim=(-1.3, 1.3), ylim=(-1.3, 1.3), aspect="equal", xlabel="x_ndc", ylabel="y_ndc",
+              title=f"NDC = clip / w, from the front\n(z_ndc of the star = {v['ndc'][2]:.4f})")
 
     # Window: the rendered image, y down.
     a_win.imshow(figlib.read_rgb(png), extent=(0, w, h, 0), interpolation="nearest")

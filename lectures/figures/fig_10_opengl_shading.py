@@ -103,6 +103,16 @@ def attenuation_sweep(ctx) -> None:
     sweep(ctx, "attenuation_sweep", settings, titles, edit, plot)
 
 
+def plot_spot_factor(ax, curves, title: str) -> None:
+    """The spot factor c^e against the angle from the axis, one curve per (cutoff, e, label)."""
+    angle = np.linspace(0, 90, 361)
+    for cutoff, exponent, label in curves:
+        ax.plot(angle, np.where(angle <= cutoff, np.cos(np.radians(angle)) ** exponent, 0.0),
+                label=label)
+    ax.set(xlabel="angle from the spot axis (degrees)", ylabel="spot factor c^e", title=title)
+    ax.legend(fontsize=8)
+
+
 def spot_sweeps(ctx) -> None:
     cutoffs = (15, 30, 45, 60)
 
@@ -110,18 +120,9 @@ def spot_sweeps(ctx) -> None:
         light["spot_cutoff"], light["spot_exponent"] = cutoff, 2
         light["linear_attenuation"], light["quadratic_attenuation"] = 0.5, 0  # a gentle falloff
 
-    def plot_cutoff(ax):
-        angle = np.linspace(0, 90, 361)
-        for cutoff in cutoffs:
-            ax.plot(angle, np.where(angle <= cutoff, np.cos(np.radians(angle)) ** 2, 0.0),
-                    label=f"cutoff {cutoff}")
-        ax.set_xlabel("angle from the spot axis (degrees)")
-        ax.set_ylabel("spot factor c^e")
-        ax.set_title("exponent 2")
-        ax.legend(fontsize=8)
-
     sweep(ctx, "spot_cutoff_sweep", cutoffs, [f"spot_cutoff {c}, exponent 2" for c in cutoffs],
-          edit_cutoff, plot_cutoff)
+          edit_cutoff,
+          lambda ax: plot_spot_factor(ax, [(c, 2, f"cutoff {c}") for c in cutoffs], "exponent 2"))
 
     exponents = (0, 2, 10, 50)
 
@@ -129,18 +130,9 @@ def spot_sweeps(ctx) -> None:
         light["spot_cutoff"], light["spot_exponent"] = 60, exponent
         light["linear_attenuation"], light["quadratic_attenuation"] = 0.5, 0
 
-    def plot_exponent(ax):
-        angle = np.linspace(0, 90, 361)
-        for e in exponents:
-            ax.plot(angle, np.where(angle <= 60, np.cos(np.radians(angle)) ** e, 0.0),
-                    label=f"exponent {e}")
-        ax.set_xlabel("angle from the spot axis (degrees)")
-        ax.set_ylabel("spot factor c^e")
-        ax.set_title("cutoff 60")
-        ax.legend(fontsize=8)
-
     sweep(ctx, "spot_exponent_sweep", exponents, [f"spot_exponent {e}, cutoff 60" for e in exponents],
-          edit_exponent, plot_exponent)
+          edit_exponent,
+          lambda ax: plot_spot_factor(ax, [(60, e, f"exponent {e}") for e in exponents], "cutoff 60"))
 
 
 def light_kinds(ctx) -> None:
