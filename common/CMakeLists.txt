@@ -17,3 +17,8 @@ target_link_libraries(rayster_common
 # The shading math never reads errno or traps on floating-point exceptions; telling the compiler
 # lets it inline and vectorize sqrt and friends (same results, measured in docs/performance.md).
 target_compile_options(rayster_common PRIVATE -fno-math-errno -fno-trapping-math)
+# The fragment stage blends varyings inside shade_tile's AVX-512 and AVX2 versions, where GCC
+# would fuse w0 a + w1 b + w2 c into FMAs and round differently from the one-fragment path
+# (fragment_inputs, which --explain and the tests read). Unfused, every blended varying and the
+# N AOV are bit-identical in both paths (tests/test_render_buffers.cpp checks it).
+set_source_files_properties(fragment_stage.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

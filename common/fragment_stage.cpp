@@ -31,6 +31,8 @@ namespace {
 
 // The batch form of the same steps: fragments of one object are collected (fragment_inputs'
 // interpolation, keeping the varyings the program reads), shaded together, then written out.
+// The per-fragment members are always inlined into shade_tile, so that each of its versions
+// (AVX-512, AVX2, SSE2) compiles them for its own instruction set.
 class BatchShader {
  public:
   static constexpr int kShortRun = 4;  // runs shorter than this are added pixel by pixel
@@ -47,7 +49,7 @@ class BatchShader {
   BatchShader& operator=(const BatchShader&) = delete;
 
   // One fragment (short runs: cheaper than add_run's loops).
-  void add(const Hit& hit, std::uint32_t pixel) {
+  [[gnu::always_inline]] void add(const Hit& hit, std::uint32_t pixel) {
     if (hit.object != object_ || batch_.full()) start_batch(hit.object);
     const int i = batch_.count++;
     const std::size_t prim = std::size_t(hit.prim);
@@ -71,8 +73,9 @@ class BatchShader {
 
   // Adds the `n` hits from element h of `hits` on, consecutive pixels from `pixel` on, all on
   // the same triangle (one row of it): the triangle's three vertices are read once, and each
-  // varying the program reads is blended for the whole run in a loop the compiler vectorizes.
-  void add_run(const HitBuffer& hits, std::size_t h, int n, std::uint32_t pixel) {
+  // varying the program reads is blended for the whole run, in blocks of kBlock fragments
+  // (fragment_batch.h) that the compiler turns into a few vector instructions.
+  [[gnu::always_inline]] void add_run(const HitBuffer& hits, std::size_t h, int n, std::uint32_t pixel) {
     if (n < kShortRun) {
       for (int j = 0; j < n; ++j) add(hits[h + std::size_t(j)], pixel + std::uint32_t(j));
       return;
@@ -88,10 +91,13 @@ class BatchShader {
       const std::int32_t front = !read_.facing || facing_[std::size_t(prim)].front_facing ? 1 : 0;
       const float* w1 = hits.b1.data() + h;
       const float* w2 = hits.b2.data() + h;
-      for (int j = 0; j < m; ++j) batch_.pixel[first + j] = pixel + std::uint32_t(j);
-      std::fill_n(batch_.prim + first, m, prim);
-      std::fill_n(batch_.front + first, m, front);
-      std::copy_n(hits.depth.data() + h, m, batch_.depth + first);
+      const float* depth = hits.depth.data() + h;
+      for_blocks(m, [&](int j) {
+        batch_.pixel[first + j] = pixel + std::uint32_t(j);
+        batch_.prim[first + j] = prim;
+        batch_.front[first + j] = front;
+        batch_.depth[first + j] = depth[j];
+      });
       // fragment_inputs' interpolation, for the varyings the program reads.
       if (read_.p_eye) blend_run(batch_.p_eye, first, m, a.p_eye, b.p_eye, c.p_eye, w1, w2);
       if (read_.n_eye) blend_run(batch_.n_eye, first, m, a.n_eye, b.n_eye, c.n_eye, w1, w2);
@@ -105,7 +111,7 @@ class BatchShader {
   }
 
   // Runs the fragment shader on the fragments collected so far and writes their AOVs.
-  void flush() {
+  [[gnu::always_inline]] void flush() {
     const int n = batch_.count;
     if (n == 0) return;
     run_fragment_shader(frame_.options.shading, batch_, batch_.object->uniforms);
@@ -135,7 +141,7 @@ class BatchShader {
   }
 
   // The shader's outputs and what visibility found, fragment i to pixel first + i.
-  void write_run(int n, std::uint32_t first) {
+  [[gnu::always_inline]] void write_run(int n, std::uint32_t first) {
     // (restrict: the tile's arrays and the batch's never overlap, so the loops vectorize.)
     vec4* __restrict color = color_ + first;
     vec3* __restrict normal = normal_ + first;
@@ -154,7 +160,7 @@ class BatchShader {
   }
 
   // The same, fragment i to pixel batch_.pixel[i].
-  void write_scattered(int n) {
+  [[gnu::always_inline]] void write_scattered(int n) {
     const FragmentBatch& b = batch_;
     for (int i = 0; i < n; ++i) {
       const std::uint32_t p = b.pixel[i];
@@ -168,20 +174,30 @@ class BatchShader {
   }
 
   template <int N>
-  static void store(float (&arrays)[N][kBatchSize], int i, glm::vec<N, float> value) {
+  static void store(float (&arrays)[N][kBatchArray], int i, glm::vec<N, float> value) {
     for (int k = 0; k < N; ++k) arrays[k][i] = value[k];
   }
 
+  // f(j) for j in [0, m) and on to the end of the last block of kBlock: the batch's arrays and
+  // the hit buffer have room for it (kBatchArray, kHitBufferSlack), and what lies past m is
+  // overwritten by the next run or never read.
+  template <class F>
+  [[gnu::always_inline]] static void for_blocks(int m, F&& f) {
+    for (int j0 = 0; j0 < m; j0 += kBlock) {
+      for (int j = j0; j < j0 + kBlock; ++j) f(j);
+    }
+  }
+
   // blend(a, b, c, 1 - w1 - w2, w1, w2) for fragments [first, first + m), component by
-  // component.
+  // component (in whole blocks: for_blocks).
   template <int N>
-  static void blend_run(float (&arrays)[N][kBatchSize], int first, int m, glm::vec<N, float> a,
+  [[gnu::always_inline]] static void blend_run(float (&arrays)[N][kBatchArray], int first, int m, glm::vec<N, float> a,
                         glm::vec<N, float> b, glm::vec<N, float> c, const float* __restrict w1,
                         const float* __restrict w2) {
     for (int k = 0; k < N; ++k) {
       float* __restrict out = arrays[k] + first;
       const float ak = a[k], bk = b[k], ck = c[k];
-      for (int j = 0; j < m; ++j) out[j] = (1.0f - w1[j] - w2[j]) * ak + w1[j] * bk + w2[j] * ck;
+      for_blocks(m, [&](int j) { out[j] = (1.0f - w1[j] - w2[j]) * ak + w1[j] * bk + w2[j] * ck; });
     }
   }
 

@@ -3,6 +3,7 @@
 // per triangle with edge functions and a z-buffer. Everything after it is shared.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -20,6 +21,11 @@ struct Hit {
 
   bool background() const { return object == kBackground; }
 };
+
+// Elements of a HitBuffer's arrays past its last pixel: the fragment stage reads a run's depths
+// and weights in whole blocks of 16 (fragment_batch.h's kBlock), and the last run of a buffer
+// may end just before its end. They are background, and never part of a pixel.
+inline constexpr std::size_t kHitBufferSlack = 16;
 
 // One Hit per pixel, row by row from the top (the visibility buffer): of the whole image, or of
 // one tile (the renderers find a tile's hits into a small buffer and shade them from there,
@@ -41,7 +47,7 @@ struct HitBuffer {
   // Covers the w x h pixels from (x, y) on, keeping the storage; the contents are unspecified.
   void cover(int x, int y, int w, int h) {
     x0 = x, y0 = y, width = w, height = h;
-    if (depth.size() < size()) resize(size(), Hit{});
+    if (depth.size() < size() + kHitBufferSlack) resize(size(), Hit{});
   }
   std::size_t size() const { return std::size_t(width) * std::size_t(height); }
   std::size_t index(int x, int y) const { return std::size_t(y - y0) * width + (x - x0); }
@@ -51,13 +57,20 @@ struct HitBuffer {
     depth[i] = h.depth, object[i] = h.object, prim[i] = h.prim, b1[i] = h.b1, b2[i] = h.b2;
   }
   void set(int x, int y, const Hit& h) { set(index(x, y), h); }
+  // The same pixels with the same hits (the slack is no part of a pixel).
   bool operator==(const HitBuffer& o) const {
+    const auto same = [n = size()](const auto& a, const auto& b) {
+      return std::equal(a.begin(), a.begin() + std::ptrdiff_t(n), b.begin());
+    };
     return width == o.width && height == o.height && x0 == o.x0 && y0 == o.y0 &&
-           depth == o.depth && object == o.object && prim == o.prim && b1 == o.b1 && b2 == o.b2;
+           same(depth, o.depth) && same(object, o.object) && same(prim, o.prim) &&
+           same(b1, o.b1) && same(b2, o.b2);
   }
 
  private:
-  void resize(std::size_t n, const Hit& h) {
+  // n pixels and the slack, all `h`.
+  void resize(std::size_t pixels, const Hit& h) {
+    const std::size_t n = pixels + kHitBufferSlack;
     depth.resize(n, h.depth), object.resize(n, h.object), prim.resize(n, h.prim);
     b1.resize(n, h.b1), b2.resize(n, h.b2);
   }

@@ -4,28 +4,40 @@
 //   lighting.cpp        one fragment at a time, every term kept (--explain, decomposition maps)
 //   lighting_batch.cpp  a batch of fragments in structure-of-arrays form, one light at a time;
 //                       everything here is branch-free per fragment, so the loop over fragments
-//                       compiles to SIMD code (libmvec's vector powf included)
+//                       compiles to SIMD code (libmvec's vector exp2f and log2f included)
 //
-// The two differ only in which powf they call (glibc's scalar or vector one, both within an
-// ulp or two), so a rendered pixel and its --explain agree to about 1e-7.
+// The two differ only in which exp2f and log2f they call (glibc's scalar or vector ones, both
+// within an ulp or two), so a rendered pixel and its --explain agree to about 1e-7.
 #pragma once
 
 #include <cmath>
 
 #include "common/lighting.h"
 
-// glibc declares its vector powf variants (libmvec) only under -ffast-math; declaring them here
-// lets GCC call them from vectorized loops without changing any other floating-point rule.
-extern "C" float powf(float, float) noexcept __attribute__((__simd__("notinbranch")));
+// glibc declares its vector exp2f and log2f (libmvec) only under -ffast-math; declaring them
+// here lets GCC call them from vectorized loops without changing any other floating-point rule.
+extern "C" float exp2f(float) noexcept __attribute__((__simd__("notinbranch")));
+extern "C" float log2f(float) noexcept __attribute__((__simd__("notinbranch")));
 
 namespace rayster::lighting {
 
-// x^e with 0^0 = 1, stated rather than left to the maths library. DESIGN.md: "max(n.h, 0)^s_m
-// with s_m = 0 is 1": with shininess 0 the highlight is f_i * s_m * s_i over the whole lit side,
-// and a spot exponent of 0 gives a uniform cone. Branch-free, so that it vectorizes.
+// x^e for x >= 0, with 0^0 = 1 stated rather than left to the maths library. DESIGN.md:
+// "max(n.h, 0)^s_m with s_m = 0 is 1": with shininess 0 the highlight is f_i * s_m * s_i over
+// the whole lit side, and a spot exponent of 0 gives a uniform cone.
+//
+// Worked out as 2^(e log2 x), the identity a pow function uses inside, spelled out so that it
+// stays branch-free and vectorizes into libmvec's exp2f and log2f. Powers under 2^-126 (the
+// smallest normal float, 1e-38) are 0: x at or under floor = 2^(-126 / e) gives 0. That keeps
+// every input in the vector functions' fast range (their slow path, for log2 0 and denormal
+// results, costs as much as the whole loop). Measured on a batch with some x = 0: about 8
+// times as fast as libmvec's powf, and within 2e-8 of it on [0, 1] with e = 40.
+// (`keep` multiplies rather than selects: with a select GCC moves the two calls under the
+// condition, and a loop with a call under a condition does not vectorize.)
 inline float pow_0_0_is_1(float x, float e) {
-  const float p = ::powf(x, e);
-  return e == 0.0f ? 1.0f : p;
+  const float floor = ::exp2f(-126.0f / e);  // one call for a whole batch (e = 0: floor 0)
+  const float p = ::exp2f(e * ::log2f(x > floor ? x : floor));
+  const float keep = x > floor ? 1.0f : 0.0f;
+  return e == 0.0f ? 1.0f : p * keep;
 }
 
 // V: towards the viewer. A local viewer looks from the eye (the seed's V <- normalize(-v_e));
