@@ -48,7 +48,7 @@ void bare_trace(const raycast::EmbreeScene& scene, const std::vector<Tile>& tile
   parallel_for_tiles(tiles, threads, [&](const Tile& tile) {
     const auto ray_of = [&](int x, int y) { return camera.pixel_ray(x, y); };
     raycast::trace_packets(scene.handle(), tile, ray_of,
-                           [](int, int, const RTCRayHit16&, int) {});
+                           [](int, int, const RTCRayHit16&, const int*) {});
   });
 }
 

@@ -37,7 +37,8 @@ inline void set_lane(RTCRayHit16& packet, int i, const Ray& ray) {
 
 // For each 4x4 block of `tile`: the ray ray_of(x, y) of every pixel of the block inside the
 // tile, one rtcIntersect16 (Embree keeps each ray's nearest hit in [tnear, tfar]), then
-// record(x, y, packet, lane) for each of those pixels. Lanes outside the tile are not traced.
+// record(x0, y0, packet, valid) with the block's top-left pixel: lane i is pixel
+// (x0 + i % 4, y0 + i / 4), traced where valid[i] != 0 (lanes outside the tile are not).
 template <class RayOf, class Record>
 void trace_packets(RTCScene scene, const Tile& tile, RayOf&& ray_of, Record&& record) {
   RTCIntersectContext context;
@@ -56,10 +57,16 @@ void trace_packets(RTCScene scene, const Tile& tile, RayOf&& ray_of, Record&& re
         set_lane(packet, i, inside ? ray_of(x, y) : unused);
       }
       rtcIntersect16(valid, scene, &context, &packet);
-      for (int i = 0; i < kPacketSize; ++i) {
-        if (valid[i]) record(x0 + i % kPacketSide, y0 + i / kPacketSide, packet, i);
-      }
+      record(x0, y0, packet, valid);
     }
+  }
+}
+
+// f(x, y, lane) for each traced lane of the block at (x0, y0) (trace_packets' record).
+template <class F>
+void for_each_lane(int x0, int y0, const int* valid, F&& f) {
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (valid[i]) f(x0 + i % kPacketSide, y0 + i / kPacketSide, i);
   }
 }
 

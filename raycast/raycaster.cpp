@@ -4,6 +4,26 @@
 
 namespace rayster::raycast {
 
+namespace {
+
+// Lane i of a traced packet as the Hit of element `at` of `hits`. Branch-free (a miss selects
+// the background's values), so that a row of four lanes compiles to a few vector instructions.
+// lecture 01: select nearest intersection
+[[gnu::always_inline]] inline void store_lane(const RTCRayHit16& packet, int i, HitBuffer& hits,
+                                              std::size_t at) {
+  const bool hit = !missed(packet, i);
+  const Hit background;
+  hits.depth[at] = hit ? packet.ray.tfar[i] : background.depth;  // t is the eye depth
+  hits.object[at] = hit ? std::int32_t(packet.hit.geomID[i]) : kBackground;  // geomID = objectID
+  hits.prim[at] = hit ? std::int32_t(packet.hit.primID[i]) : kBackground;  // primID = triangle
+  // lecture 06: the ray caster's weights, Embree's (u, v) on the 3D triangle
+  // lecture 09: perspective-correct by nature
+  hits.b1[at] = hit ? packet.hit.u[i] : background.b1;  // Embree's u: the weight of vertex 1
+  hits.b2[at] = hit ? packet.hit.v[i] : background.b2;  // Embree's v: the weight of vertex 2
+}
+
+}  // namespace
+
 void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   const Frame& frame = scene.frame();
   // lecture 01: for each pixel center P_ij
@@ -14,22 +34,20 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   const auto ray_of = [&](int x, int y) { return cast_ray(frame, x, y); };
   // Seed: Intersect ray with each object. Select nearest intersection.
   // (Embree's BVH visits only the objects the ray can reach, and keeps the nearest hit in
-  // [tnear, tfar], shrinking tfar as it goes.)
-  // lecture 01: select nearest intersection
-  const auto record = [&](int x, int y, const RTCRayHit16& packet, int i) {
-    if (missed(packet, i)) {
-      hits.set(x, y, Hit{});  // background
+  // [tnear, tfar], shrinking tfar as it goes.) Each row of the block is four neighbouring
+  // pixels of the hit buffer; a block cut by the tile's right edge goes lane by lane.
+  const auto record = [&](int x0, int y0, const RTCRayHit16& packet, const int* valid) {
+    if (x0 + kPacketSide > tile.x1) {
+      for_each_lane(x0, y0, valid, [&](int x, int y, int i) {
+        store_lane(packet, i, hits, hits.index(x, y));
+      });
       return;
     }
-    Hit hit;
-    hit.depth = packet.ray.tfar[i];                    // t is the eye depth (the direction's scale)
-    hit.object = std::int32_t(packet.hit.geomID[i]);  // geomID = objectID
-    hit.prim = std::int32_t(packet.hit.primID[i]);    // primID = triangle in mesh order
-    // lecture 06: the ray caster's weights, Embree's (u, v) on the 3D triangle
-    // lecture 09: perspective-correct by nature
-    hit.b1 = packet.hit.u[i];  // Embree's u: the weight of vertex 1
-    hit.b2 = packet.hit.v[i];  // Embree's v: the weight of vertex 2
-    hits.set(x, y, hit);
+    for (int row = 0; row < kPacketSide && y0 + row < tile.y1; ++row) {
+      const std::size_t at = hits.index(x0, y0 + row);
+      for (int column = 0; column < kPacketSide; ++column)
+        store_lane(packet, row * kPacketSide + column, hits, at + std::size_t(column));
+    }
   };
   trace_packets(scene.handle(), tile, ray_of, record);
 }

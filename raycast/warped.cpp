@@ -95,10 +95,12 @@ void trace_tile_warped(const WarpedScene& scene, const Tile& tile, HitBuffer& hi
   const auto ray_of = [&](int x, int y) { return warped_ray(frame, x, y); };
   // Intersect with each (warped) object; keep the nearest: the smallest z_ndc, which is the
   // smallest eye depth, because the warp keeps the order along every ray.
-  const auto record = [&](int x, int y, const RTCRayHit16& packet, int i) {
-    hits.set(x, y, missed(packet, i) ? Hit{}  // background
-                                     : scene.hit(packet.hit.geomID[i], packet.hit.primID[i],
-                                                 packet.hit.u[i], packet.hit.v[i]));
+  const auto record = [&](int x0, int y0, const RTCRayHit16& packet, const int* valid) {
+    for_each_lane(x0, y0, valid, [&](int x, int y, int i) {
+      hits.set(x, y, missed(packet, i) ? Hit{}  // background
+                                       : scene.hit(packet.hit.geomID[i], packet.hit.primID[i],
+                                                   packet.hit.u[i], packet.hit.v[i]));
+    });
   };
   trace_packets(scene.handle(), tile, ray_of, record);
 }
