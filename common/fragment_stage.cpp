@@ -75,7 +75,8 @@ class BatchShader {
   // the same triangle (one row of it): the triangle's three vertices are read once, and each
   // varying the program reads is blended for the whole run, in blocks of kBlock fragments
   // (fragment_batch.h) that the compiler turns into a few vector instructions.
-  [[gnu::always_inline]] void add_run(const HitBuffer& hits, std::size_t h, int n, std::uint32_t pixel) {
+  [[gnu::always_inline]] void add_run(const HitBuffer& hits, std::size_t h, int n,
+                                      std::uint32_t pixel) {
     if (n < kShortRun) {
       for (int j = 0; j < n; ++j) add(hits[h + std::size_t(j)], pixel + std::uint32_t(j));
       return;
@@ -191,9 +192,10 @@ class BatchShader {
   // blend(a, b, c, 1 - w1 - w2, w1, w2) for fragments [first, first + m), component by
   // component (in whole blocks: for_blocks).
   template <int N>
-  [[gnu::always_inline]] static void blend_run(float (&arrays)[N][kBatchArray], int first, int m, glm::vec<N, float> a,
-                        glm::vec<N, float> b, glm::vec<N, float> c, const float* __restrict w1,
-                        const float* __restrict w2) {
+  [[gnu::always_inline]] static void blend_run(float (&arrays)[N][kBatchArray], int first, int m,
+                                               glm::vec<N, float> a, glm::vec<N, float> b,
+                                               glm::vec<N, float> c, const float* __restrict w1,
+                                               const float* __restrict w2) {
     for (int k = 0; k < N; ++k) {
       float* __restrict out = arrays[k] + first;
       const float ak = a[k], bk = b[k], ck = c[k];

@@ -1,9 +1,9 @@
 // lighting_batch.cpp: shade_opengl over a batch (lighting_batch.h). The equation's lines are
 // lighting_equation.h's, the very ones lighting.cpp runs for one point; only the loop order
 // differs: here "for each light: for each point", so that the inner loop is straight-line code
-// over arrays, which GCC vectorizes (calling libmvec's vector exp2f and log2f). shade_opengl is compiled
-// for three instruction sets (AVX-512, AVX2, baseline SSE2) and the loader picks the best the
-// machine has, so one binary runs everywhere at its best.
+// over arrays, which GCC vectorizes (calling libmvec's vector exp2f and log2f). shade_opengl is
+// compiled for three instruction sets (AVX-512, AVX2, baseline SSE2) and the loader picks the
+// best the machine has, so one binary runs everywhere at its best.
 #include "common/lighting_batch.h"
 
 #include "common/lighting_equation.h"

@@ -29,7 +29,7 @@ namespace rayster::lighting {
 // stays branch-free and vectorizes into libmvec's exp2f and log2f. Powers under 2^-126 (the
 // smallest normal float, 1e-38) are 0: x at or under floor = 2^(-126 / e) gives 0. That keeps
 // every input in the vector functions' fast range (their slow path, for log2 0 and denormal
-// results, costs as much as the whole loop). Measured on a batch with some x = 0: about 8
+// results, costs as much as the whole loop). Measured on a batch with some x = 0: about 7
 // times as fast as libmvec's powf, and within 2e-8 of it on [0, 1] with e = 40.
 // (`keep` multiplies rather than selects: with a select GCC moves the two calls under the
 // condition, and a loop with a call under a condition does not vectorize.)
