@@ -2,24 +2,49 @@
 // casting a ray (see raycaster.h). Everything after the Hit is common/fragment_stage.
 #include "raycast/raycaster.h"
 
+#include <algorithm>
+
 namespace rayster::raycast {
 
 namespace {
 
-// Lane i of a traced packet as the Hit of element `at` of `hits`. Branch-free (a miss selects
-// the background's values), so that a row of four lanes compiles to a few vector instructions.
+// A traced packet's 16 hits, field by field in lane order (lane i is pixel (i % 4, i / 4) of
+// its block): the hit buffer's layout, so that each row of the block is copied in one go.
+struct PacketHits {
+  alignas(64) float depth[kPacketSize];
+  alignas(64) std::int32_t object[kPacketSize];
+  alignas(64) std::int32_t prim[kPacketSize];
+  alignas(64) float b1[kPacketSize];
+  alignas(64) float b2[kPacketSize];
+};
+
+// Every lane of `packet` as a Hit. Branch-free (a miss selects the background's values) over a
+// fixed 16 lanes, into a local the packet cannot overlap: a few vector instructions.
 // lecture 01: select nearest intersection
-[[gnu::always_inline]] inline void store_lane(const RTCRayHit16& packet, int i, HitBuffer& hits,
-                                              std::size_t at) {
-  const bool hit = !missed(packet, i);
+inline void packet_hits(const RTCRayHit16& packet, PacketHits& out) {
   const Hit background;
-  hits.depth[at] = hit ? packet.ray.tfar[i] : background.depth;  // t is the eye depth
-  hits.object[at] = hit ? std::int32_t(packet.hit.geomID[i]) : kBackground;  // geomID = objectID
-  hits.prim[at] = hit ? std::int32_t(packet.hit.primID[i]) : kBackground;  // primID = triangle
-  // lecture 06: the ray caster's weights, Embree's (u, v) on the 3D triangle
-  // lecture 09: perspective-correct by nature
-  hits.b1[at] = hit ? packet.hit.u[i] : background.b1;  // Embree's u: the weight of vertex 1
-  hits.b2[at] = hit ? packet.hit.v[i] : background.b2;  // Embree's v: the weight of vertex 2
+  for (int i = 0; i < kPacketSize; ++i) {
+    const bool hit = !missed(packet, i);
+    out.depth[i] = hit ? packet.ray.tfar[i] : background.depth;  // t is the eye depth
+    out.object[i] = hit ? std::int32_t(packet.hit.geomID[i]) : kBackground;  // geomID = objectID
+    out.prim[i] = hit ? std::int32_t(packet.hit.primID[i]) : kBackground;  // primID = triangle
+    // lecture 06: the ray caster's weights, Embree's (u, v) on the 3D triangle
+    // lecture 09: perspective-correct by nature
+    out.b1[i] = hit ? packet.hit.u[i] : background.b1;  // Embree's u: the weight of vertex 1
+    out.b2[i] = hit ? packet.hit.v[i] : background.b2;  // Embree's v: the weight of vertex 2
+  }
+}
+
+// Lanes [lane, lane + n) of `h` to elements [at, at + n) of `hits` (n neighbouring pixels).
+inline void store_lanes(const PacketHits& h, int lane, int n, HitBuffer& hits, std::size_t at) {
+  const auto copy = [&](const auto* from, auto& to) {
+    std::copy_n(from + lane, n, to.begin() + std::ptrdiff_t(at));
+  };
+  copy(h.depth, hits.depth);
+  copy(h.object, hits.object);
+  copy(h.prim, hits.prim);
+  copy(h.b1, hits.b1);
+  copy(h.b2, hits.b2);
 }
 
 }  // namespace
@@ -35,18 +60,18 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   // Seed: Intersect ray with each object. Select nearest intersection.
   // (Embree's BVH visits only the objects the ray can reach, and keeps the nearest hit in
   // [tnear, tfar], shrinking tfar as it goes.) Each row of the block is four neighbouring
-  // pixels of the hit buffer; a block cut by the tile's right edge goes lane by lane.
-  const auto record = [&](int x0, int y0, const RTCRayHit16& packet, const int* valid) {
-    if (x0 + kPacketSide > tile.x1) {
-      for_each_lane(x0, y0, valid, [&](int x, int y, int i) {
-        store_lane(packet, i, hits, hits.index(x, y));
-      });
-      return;
-    }
+  // pixels of the hit buffer (fewer where the tile's right edge cuts the block).
+  const auto record = [&](int x0, int y0, const RTCRayHit16& packet, const int* /*valid*/) {
+    PacketHits h;
+    packet_hits(packet, h);
+    const int columns = std::min(kPacketSide, tile.x1 - x0);
     for (int row = 0; row < kPacketSide && y0 + row < tile.y1; ++row) {
       const std::size_t at = hits.index(x0, y0 + row);
-      for (int column = 0; column < kPacketSide; ++column)
-        store_lane(packet, row * kPacketSide + column, hits, at + std::size_t(column));
+      if (columns == kPacketSide) {
+        store_lanes(h, row * kPacketSide, kPacketSide, hits, at);  // 16 bytes a field
+      } else {
+        store_lanes(h, row * kPacketSide, columns, hits, at);  // cut by the tile's right edge
+      }
     }
   };
   trace_packets(scene.handle(), tile, ray_of, record);
