@@ -45,7 +45,9 @@ void trace_packets(RTCScene scene, const Tile& tile, RayOf&& ray_of, Record&& re
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring primary rays
 
-  alignas(64) RTCRayHit16 packet;
+  // Zeroed once per tile: a lane that misses keeps Embree's hit fields as they were, and a
+  // record that reads all 16 lanes (then ignores the misses) reads set values.
+  alignas(64) RTCRayHit16 packet{};
   alignas(64) int valid[kPacketSize];
   const Ray unused{vec3(0.0f), vec3(0.0f, 0.0f, -1.0f), 0.0f, 0.0f};
   for (int y0 = tile.y0; y0 < tile.y1; y0 += kPacketSide) {
