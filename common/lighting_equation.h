@@ -32,7 +32,9 @@ namespace rayster::lighting {
 // results, costs as much as the whole loop). Measured on a batch with some x = 0: about 7
 // times as fast as libmvec's powf, and within 2e-8 of it on [0, 1] with e = 40.
 // (`keep` multiplies rather than selects: with a select GCC moves the two calls under the
-// condition, and a loop with a call under a condition does not vectorize.)
+// condition, and a loop with a call under a condition does not vectorize. For the same reason
+// floor is not chosen by a test of e, and the input is not clamped to a constant: GCC folds the
+// call through a select with a constant arm.)
 inline float pow_0_0_is_1(float x, float e) {
   const float floor = ::exp2f(-126.0f / e);  // one call for a whole batch (e = 0: floor 0)
   const float p = ::exp2f(e * ::log2f(x > floor ? x : floor));
