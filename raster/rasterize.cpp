@@ -42,41 +42,102 @@ inline double step(double row, double d, double slope) { return row + d * slope;
 // e > 0, or e == 0 on an edge that owns its ties: the fill rule as a branch-free mask.
 inline bool inside(double e, bool owns_ties) { return (e > 0.0) | ((e == 0.0) & owns_ties); }
 
-// Spans shorter than this take the scalar path (a vector block would be mostly masked off).
-constexpr int kShortSpan = 4;
+// What every pixel of a triangle within a tile uses: the planes' steps one pixel right, the
+// fill rule's owners of ties, the bounding box's columns and the triangle's id.
+struct Span {
+  double a0, a1, a2, zdx;
+  bool t0, t1, t2;
+  int lx0, lx1;
+  std::int32_t id;
+};
+// A row's edge values and z at its column 0.
+struct Row {
+  double e0, e1, e2, z;
+};
 
-// lecture 04: compute depth z of A at (i, j), and the test, for every pixel in A
+// lecture 04: compute depth z of A at (i, j), and the test
+// One pixel, column lx of the row: covered (the fill rule, and inside the bounding box), its
+// z, the depth test, and the winner. No branches: whether a pixel is covered and whether it
+// passes are data, not control flow, so the loops over pixels below vectorize (masks and
+// blends).
+template <bool kDepthTest, bool kCount>
+[[gnu::always_inline]] inline void fragment(const Span& s, const Row& r, int lx, float& depth,
+                                            std::int32_t& winner, std::uint16_t& coverage) {
+  const double dx = lx;  // one pixel right: + dE/dx, as an exact multiple
+  const bool covered = inside(step(r.e0, dx, s.a0), s.t0) & inside(step(r.e1, dx, s.a1), s.t1) &
+                       inside(step(r.e2, dx, s.a2), s.t2) & (lx >= s.lx0) & (lx <= s.lx1);
+  const float z = float(step(r.z, dx, s.zdx));
+  bool pass = covered;
+  if constexpr (kDepthTest) {
+    pass = covered & depth_test_passes(z, depth);
+    depth = pass ? z : depth;
+  }
+  winner = pass ? s.id : winner;
+  if constexpr (kCount) coverage = std::uint16_t(coverage + (covered ? 1 : 0));
+}
+
+// The inner loop's unit: a block of 8 pixels of a row, a fixed vector shape for the compiler
+// (8 doubles: one AVX-512 register).
+constexpr int kBlock = 8;
+
+// The kBlock pixels of a row from column bx on. (The pointers, at column bx of the row, are
+// parameters so that __restrict holds.)
+template <bool kDepthTest, bool kCount>
+[[gnu::always_inline]] inline void block(const Span& s, const Row& r, int bx,
+                                         float* __restrict depth, std::int32_t* __restrict winner,
+                                         std::uint16_t* __restrict coverage) {
+  for (int j = 0; j < kBlock; ++j) {
+    fragment<kDepthTest, kCount>(s, r, bx + j, depth[j], winner[j], coverage[j]);
+  }
+}
+
+// The row of tile row ly: the corner's values one step down per row, as exact multiples.
+// lecture 05: z computed incrementally (one row down: + dz/dy; one pixel right: + dz/dx)
+inline Row row_values(const CornerValues& c, int ly) {
+  const double dy = ly;
+  return {step(c.e[0], dy, c.b[0]), step(c.e[1], dy, c.b[1]), step(c.e[2], dy, c.b[2]),
+          step(c.z, dy, c.zdy)};
+}
+
+// lecture 04: for every pixel in A
 template <bool kDepthTest, bool kCount>
 [[gnu::always_inline]] inline void kernel(const CornerValues& c, int lx0, int lx1, int ly0,
                                           int ly1, std::int32_t id, TileState& st) {
-  const double a0 = c.a[0], a1 = c.a[1], a2 = c.a[2], zdx = c.zdx;
-  const bool t0 = c.ties[0], t1 = c.ties[1], t2 = c.ties[2];
-  // Whole blocks of 8 pixels (aligned to the tile): a fixed vector shape for the compiler.
-  const int begin = lx0 & ~7, end = (lx1 + 8) & ~7;
+  const Span s{c.a[0], c.a[1], c.a[2], c.zdx, c.ties[0], c.ties[1], c.ties[2], lx0, lx1, id};
+  const auto at = [](int ly, int lx) { return ly * TileState::kSide + lx; };
+  if (lx1 - lx0 < kBlock) {
+    // A narrow triangle (most of a dense mesh's): one block per row, the same columns in every
+    // row (from lx0, moved left where they would pass the tile's right edge), and no other
+    // decision per row at all.
+    const int bx = std::min(lx0, TileState::kSide - kBlock);
+    for (int ly = ly0; ly <= ly1; ++ly) {
+      const int i = at(ly, bx);
+      block<kDepthTest, kCount>(s, row_values(c, ly), bx, st.depth + i, st.winner + i,
+                                st.coverage + i);
+    }
+    return;
+  }
+  // Whole blocks, aligned to the tile.
+  const int begin = lx0 & ~(kBlock - 1), end = (lx1 + kBlock) & ~(kBlock - 1);
   for (int ly = ly0; ly <= ly1; ++ly) {
-    const double dy = ly;  // one row down: + dE/dy, as an exact multiple
-    const double r0 = step(c.e[0], dy, c.b[0]);
-    const double r1 = step(c.e[1], dy, c.b[1]);
-    const double r2 = step(c.e[2], dy, c.b[2]);
-    // lecture 05: z computed incrementally (one row down: + dz/dy; one pixel right: + dz/dx)
-    const double rz = step(c.z, dy, c.zdy);
-    float* __restrict depth = st.depth + ly * TileState::kSide;
-    std::int32_t* __restrict winner = st.winner + ly * TileState::kSide;
-    std::uint16_t* __restrict coverage = st.coverage + ly * TileState::kSide;
+    const Row r = row_values(c, ly);
+    float* __restrict depth = st.depth + at(ly, 0);
+    std::int32_t* __restrict winner = st.winner + at(ly, 0);
+    std::uint16_t* __restrict coverage = st.coverage + at(ly, 0);
 
     // Each edge value is monotonic along the row (an exact step, then one rounding), so its
     // values at the span's two ends bound it: a row strictly outside one edge at both ends has
     // no fragment; a row strictly inside all three at both ends is covered throughout, and
     // only the depth test is left to do.
     const double d0 = lx0, d1 = lx1;
-    const double e00 = step(r0, d0, a0), e01 = step(r0, d1, a0);
-    const double e10 = step(r1, d0, a1), e11 = step(r1, d1, a1);
-    const double e20 = step(r2, d0, a2), e21 = step(r2, d1, a2);
+    const double e00 = step(r.e0, d0, s.a0), e01 = step(r.e0, d1, s.a0);
+    const double e10 = step(r.e1, d0, s.a1), e11 = step(r.e1, d1, s.a1);
+    const double e20 = step(r.e2, d0, s.a2), e21 = step(r.e2, d1, s.a2);
     if ((e00 < 0.0 && e01 < 0.0) || (e10 < 0.0 && e11 < 0.0) || (e20 < 0.0 && e21 < 0.0)) continue;
     const bool full = (e00 > 0.0) & (e01 > 0.0) & (e10 > 0.0) & (e11 > 0.0) & (e20 > 0.0) & (e21 > 0.0);
     if (full && !kCount) {
       for (int lx = lx0; lx <= lx1; ++lx) {
-        const float z = float(step(rz, double(lx), zdx));
+        const float z = float(step(r.z, double(lx), s.zdx));
         bool pass = true;
         if constexpr (kDepthTest) {
           pass = depth_test_passes(z, depth[lx]);
@@ -86,44 +147,15 @@ template <bool kDepthTest, bool kCount>
       }
       continue;
     }
-    // A short span (small triangles): just its pixels, with the same arithmetic, still
-    // without branches (whether a pixel is covered is data, not control flow).
-    if (lx1 - lx0 < kShortSpan) {
-      for (int lx = lx0; lx <= lx1; ++lx) {
-        const double dx = lx;
-        const bool covered =
-            inside(step(r0, dx, a0), t0) & inside(step(r1, dx, a1), t1) & inside(step(r2, dx, a2), t2);
-        const float z = float(step(rz, dx, zdx));
-        bool pass = covered;
-        if constexpr (kDepthTest) {
-          pass = covered & depth_test_passes(z, depth[lx]);
-          depth[lx] = pass ? z : depth[lx];
-        }
-        winner[lx] = pass ? id : winner[lx];
-        if constexpr (kCount) coverage[lx] = std::uint16_t(coverage[lx] + (covered ? 1 : 0));
-      }
-      continue;
-    }
-    // The vectorized loop: structure of arrays, no branches (masks and blends).
     for (int lx = begin; lx < end; ++lx) {
-      const double dx = lx;  // one pixel right: + dE/dx, as an exact multiple
-      const bool covered = inside(step(r0, dx, a0), t0) & inside(step(r1, dx, a1), t1) &
-                           inside(step(r2, dx, a2), t2) & (lx >= lx0) & (lx <= lx1);
-      const float z = float(step(rz, dx, zdx));
-      bool pass = covered;
-      if constexpr (kDepthTest) {
-        pass = covered & depth_test_passes(z, depth[lx]);
-        depth[lx] = pass ? z : depth[lx];
-      }
-      winner[lx] = pass ? id : winner[lx];
-      if constexpr (kCount) coverage[lx] = std::uint16_t(coverage[lx] + (covered ? 1 : 0));
+      fragment<kDepthTest, kCount>(s, r, lx, depth[lx], winner[lx], coverage[lx]);
     }
   }
 }
 
 }  // namespace
 
-[[gnu::target_clones("avx512f", "avx2", "default")]]
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
 void rasterize_in_tile(const TriangleSetup& s, std::int32_t id, TileState& st,
                        const RasterOptions& options) {
   if (s.degenerate) return;
