@@ -16,13 +16,6 @@ namespace rayster {
 
 inline constexpr int kBatchSize = 256;  // fragments shaded together
 
-// The fragment stage fills a batch in whole blocks of kBlock fragments (one AVX-512 register of
-// floats): a run of 5 fragments is written as 16, and the next run overwrites the 11 spare ones.
-// Fixed-size blocks vectorize into a few instructions, where a loop over exactly 5 would run
-// its scalar remainder. The arrays have room for the block that spills past kBatchSize.
-inline constexpr int kBlock = 16;
-inline constexpr int kBatchArray = kBatchSize + kBlock;
-
 // Which varyings a program reads (GLSL's "active" varyings): the fragment stage interpolates
 // only these.
 struct VaryingsRead {
@@ -36,21 +29,21 @@ struct FragmentBatch {
   bool normal_aov = true;  // out_n is written to the N AOV; false: programs may skip it
 
   // Where each fragment goes and what visibility found there.
-  alignas(64) std::uint32_t pixel[kBatchArray];  // where it goes (FramebufferTile::index)
-  alignas(64) std::int32_t prim[kBatchArray];    // primID
-  alignas(64) float depth[kBatchArray];          // eye depth (the Z AOV)
-  alignas(64) std::int32_t front[kBatchArray];   // 1: the triangle faces the eye (1 when unread)
+  alignas(64) std::uint32_t pixel[kBatchSize];  // where it goes (FramebufferTile::index)
+  alignas(64) std::int32_t prim[kBatchSize];    // primID
+  alignas(64) float depth[kBatchSize];          // eye depth (the Z AOV)
+  alignas(64) std::int32_t front[kBatchSize];   // 1: the triangle faces the eye (1 when unread)
 
   // The interpolated varyings (the seed's "^p"), component by component.
-  alignas(64) float p_eye[3][kBatchArray];
-  alignas(64) float n_eye[3][kBatchArray];
-  alignas(64) float uv[2][kBatchArray];
-  alignas(64) float color[4][kBatchArray];
-  alignas(64) float color_back[4][kBatchArray];
+  alignas(64) float p_eye[3][kBatchSize];
+  alignas(64) float n_eye[3][kBatchSize];
+  alignas(64) float uv[2][kBatchSize];
+  alignas(64) float color[4][kBatchSize];
+  alignas(64) float color_back[4][kBatchSize];
 
   // What the fragment shader writes: the colour and the shading normal (the N AOV).
-  alignas(64) float out_color[4][kBatchArray];
-  alignas(64) float out_n[3][kBatchArray];
+  alignas(64) float out_color[4][kBatchSize];
+  alignas(64) float out_n[3][kBatchSize];
 
   bool full() const { return count == kBatchSize; }
 };

@@ -1,6 +1,7 @@
 #include "common/fragment_stage.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <limits>
 
 #include "common/fragment_batch.h"
@@ -35,7 +36,11 @@ namespace {
 // (AVX-512, AVX2, SSE2) compiles them for its own instruction set.
 class BatchShader {
  public:
-  static constexpr int kShortRun = 4;  // runs shorter than this are added pixel by pixel
+  static constexpr std::int32_t kVaryingFloats = sizeof(Varyings) / sizeof(float);
+  // The offset of the last float of the last vertex fits the gathers' 32-bit indices.
+  static_assert(kMaxVertices * kVaryingFloats - 1 <=
+                    std::size_t(std::numeric_limits<std::int32_t>::max()),
+                "every varying float of a mesh has a 32-bit offset");
 
   BatchShader(const Frame& frame, FramebufferTile& out, bool aovs)
       : frame_(frame),
@@ -48,65 +53,15 @@ class BatchShader {
   BatchShader(const BatchShader&) = delete;
   BatchShader& operator=(const BatchShader&) = delete;
 
-  // One fragment (short runs: cheaper than add_run's loops).
-  [[gnu::always_inline]] void add(const Hit& hit, std::uint32_t pixel) {
-    if (hit.object != object_ || batch_.full()) start_batch(hit.object);
-    const int i = batch_.count++;
-    const std::size_t prim = std::size_t(hit.prim);
-    const uvec3& tri = triangles_[prim];
-    const Varyings& a = varyings_[tri[0]];
-    const Varyings& b = varyings_[tri[1]];
-    const Varyings& c = varyings_[tri[2]];
-    const float w0 = 1.0f - hit.b1 - hit.b2, w1 = hit.b1, w2 = hit.b2;
-    batch_.pixel[i] = pixel;
-    batch_.prim[i] = hit.prim;
-    batch_.depth[i] = hit.depth;
-    batch_.front[i] = !read_.facing || facing_[prim].front_facing ? 1 : 0;
-    // fragment_inputs' interpolation, for the varyings the program reads.
-    if (read_.p_eye) store(batch_.p_eye, i, blend(a.p_eye, b.p_eye, c.p_eye, w0, w1, w2));
-    if (read_.n_eye) store(batch_.n_eye, i, blend(a.n_eye, b.n_eye, c.n_eye, w0, w1, w2));
-    if (read_.uv) store(batch_.uv, i, blend(a.uv, b.uv, c.uv, w0, w1, w2));
-    if (read_.color) store(batch_.color, i, blend(a.color, b.color, c.color, w0, w1, w2));
-    if (read_.color_back)
-      store(batch_.color_back, i, blend(a.color_back, b.color_back, c.color_back, w0, w1, w2));
-  }
-
-  // Adds the `n` hits from element h of `hits` on, consecutive pixels from `pixel` on, all on
-  // the same triangle (one row of it): the triangle's three vertices are read once, and each
-  // varying the program reads is blended for the whole run, in blocks of kBlock fragments
-  // (fragment_batch.h) that the compiler turns into a few vector instructions.
-  [[gnu::always_inline]] void add_run(const HitBuffer& hits, std::size_t h, int n,
-                                      std::uint32_t pixel) {
-    if (n < kShortRun) {
-      for (int j = 0; j < n; ++j) add(hits[h + std::size_t(j)], pixel + std::uint32_t(j));
-      return;
-    }
-    const std::int32_t object = hits.object[h], prim = hits.prim[h];
+  // Adds the `n` hits from element h of `hits` on, consecutive pixels from `pixel` on, all of
+  // one object (none the background): fragment_inputs for each, into batches of that object.
+  [[gnu::always_inline]] void add_span(const HitBuffer& hits, std::size_t h, int n,
+                                       std::uint32_t pixel) {
+    const std::int32_t object = hits.object[h];
     while (n > 0) {
       if (object != object_ || batch_.full()) start_batch(object);
-      const int first = batch_.count, m = std::min(n, kBatchSize - first);
-      const uvec3& tri = triangles_[std::size_t(prim)];
-      const Varyings& a = varyings_[tri[0]];
-      const Varyings& b = varyings_[tri[1]];
-      const Varyings& c = varyings_[tri[2]];
-      const std::int32_t front = !read_.facing || facing_[std::size_t(prim)].front_facing ? 1 : 0;
-      const float* w1 = hits.b1.data() + h;
-      const float* w2 = hits.b2.data() + h;
-      const float* depth = hits.depth.data() + h;
-      for_blocks(m, [&](int j) {
-        batch_.pixel[first + j] = pixel + std::uint32_t(j);
-        batch_.prim[first + j] = prim;
-        batch_.front[first + j] = front;
-        batch_.depth[first + j] = depth[j];
-      });
-      // fragment_inputs' interpolation, for the varyings the program reads.
-      if (read_.p_eye) blend_run(batch_.p_eye, first, m, a.p_eye, b.p_eye, c.p_eye, w1, w2);
-      if (read_.n_eye) blend_run(batch_.n_eye, first, m, a.n_eye, b.n_eye, c.n_eye, w1, w2);
-      if (read_.uv) blend_run(batch_.uv, first, m, a.uv, b.uv, c.uv, w1, w2);
-      if (read_.color) blend_run(batch_.color, first, m, a.color, b.color, c.color, w1, w2);
-      if (read_.color_back)
-        blend_run(batch_.color_back, first, m, a.color_back, b.color_back, c.color_back, w1, w2);
-      batch_.count += m;
+      const int m = std::min(n, kBatchSize - batch_.count);
+      collect(hits, h, m, pixel);
       h += std::size_t(m), n -= m, pixel += std::uint32_t(m);
     }
   }
@@ -134,8 +89,8 @@ class BatchShader {
     const ShadedObject& o = frame_.objects[std::size_t(id)];
     object_ = id;
     batch_.object = &o;
-    triangles_ = o.object->mesh.triangles.data();
-    varyings_ = o.varyings.data();
+    triangle_vertices_ = reinterpret_cast<const std::int32_t*>(o.object->mesh.triangles.data());
+    varying_floats_ = reinterpret_cast<const float*>(o.varyings.data());
     facing_ = o.triangles.data();
     read_ = varyings_read(frame_.options.shading, o.uniforms, aovs_);
     batch_.normal_aov = aovs_;
@@ -174,32 +129,62 @@ class BatchShader {
     }
   }
 
-  template <int N>
-  static void store(float (&arrays)[N][kBatchArray], int i, glm::vec<N, float> value) {
-    for (int k = 0; k < N; ++k) arrays[k][i] = value[k];
+  // fragment_inputs for m fragments, hits [h, h + m) to the batch's next m places. Every
+  // fragment's triangle is its own (neighbours often share one, but finding out would be a
+  // branch per pixel): its three vertices are looked up per fragment, so these are vector loops
+  // with indexed loads (gathers), one per varying component the program reads.
+  [[gnu::always_inline]] void collect(const HitBuffer& hits, std::size_t h, int m,
+                                      std::uint32_t pixel) {
+    FragmentBatch& b = batch_;
+    const int first = b.count;
+    const std::int32_t* __restrict prim = hits.prim.data() + h;
+    const float* __restrict depth = hits.depth.data() + h;
+    std::int32_t* __restrict v0 = vertex_[0] + first;
+    std::int32_t* __restrict v1 = vertex_[1] + first;
+    std::int32_t* __restrict v2 = vertex_[2] + first;
+    for (int j = 0; j < m; ++j) {
+      b.pixel[first + j] = pixel + std::uint32_t(j);
+      b.prim[first + j] = prim[j];
+      b.depth[first + j] = depth[j];
+      // The triangle's vertices, as offsets of their varyings in floats.
+      const std::int32_t t = 3 * prim[j];
+      v0[j] = kVaryingFloats * triangle_vertices_[t];
+      v1[j] = kVaryingFloats * triangle_vertices_[t + 1];
+      v2[j] = kVaryingFloats * triangle_vertices_[t + 2];
+    }
+    for (int j = 0; j < m; ++j) {
+      b.front[first + j] = !read_.facing || facing_[std::size_t(prim[j])].front_facing ? 1 : 0;
+    }
+    const float* w1 = hits.b1.data() + h;
+    const float* w2 = hits.b2.data() + h;
+    // fragment_inputs' interpolation, for the varyings the program reads.
+    if (read_.p_eye) blend(b.p_eye, offsetof(Varyings, p_eye), first, m, w1, w2);
+    if (read_.n_eye) blend(b.n_eye, offsetof(Varyings, n_eye), first, m, w1, w2);
+    if (read_.uv) blend(b.uv, offsetof(Varyings, uv), first, m, w1, w2);
+    if (read_.color) blend(b.color, offsetof(Varyings, color), first, m, w1, w2);
+    if (read_.color_back) blend(b.color_back, offsetof(Varyings, color_back), first, m, w1, w2);
+    b.count += m;
   }
 
-  // f(j) for j in [0, m) and on to the end of the last block of kBlock: the batch's arrays and
-  // the hit buffer have room for it (kBatchArray, kHitBufferSlack), and what lies past m is
-  // overwritten by the next run or never read.
-  template <class F>
-  [[gnu::always_inline]] static void for_blocks(int m, F&& f) {
-    for (int j0 = 0; j0 < m; j0 += kBlock) {
-      for (int j = j0; j < j0 + kBlock; ++j) f(j);
+  // blend(a, b, c, 1 - w1 - w2, w1, w2) for fragments [first, first + m) of the varying at
+  // byte `offset` of Varyings, component by component.
+  template <int N>
+  [[gnu::always_inline]] void blend(float (&arrays)[N][kBatchSize], std::size_t offset,
+                                    int first, int m, const float* w1, const float* w2) {
+    for (int k = 0; k < N; ++k) {
+      blend_component(varying_floats_ + offset / sizeof(float) + k, vertex_[0] + first,
+                      vertex_[1] + first, vertex_[2] + first, w1, w2, m, arrays[k] + first);
     }
   }
 
-  // blend(a, b, c, 1 - w1 - w2, w1, w2) for fragments [first, first + m), component by
-  // component (in whole blocks: for_blocks).
-  template <int N>
-  [[gnu::always_inline]] static void blend_run(float (&arrays)[N][kBatchArray], int first, int m,
-                                               glm::vec<N, float> a, glm::vec<N, float> b,
-                                               glm::vec<N, float> c, const float* __restrict w1,
-                                               const float* __restrict w2) {
-    for (int k = 0; k < N; ++k) {
-      float* __restrict out = arrays[k] + first;
-      const float ak = a[k], bk = b[k], ck = c[k];
-      for_blocks(m, [&](int j) { out[j] = (1.0f - w1[j] - w2[j]) * ak + w1[j] * bk + w2[j] * ck; });
+  // out[j] <- (1 - w1 - w2) v[v0[j]] + w1 v[v1[j]] + w2 v[v2[j]]: one component of a varying,
+  // gathered from the three vertices. (The pointers are parameters so that __restrict holds.)
+  [[gnu::always_inline]] static void blend_component(
+      const float* __restrict v, const std::int32_t* __restrict v0,
+      const std::int32_t* __restrict v1, const std::int32_t* __restrict v2,
+      const float* __restrict w1, const float* __restrict w2, int m, float* __restrict out) {
+    for (int j = 0; j < m; ++j) {
+      out[j] = (1.0f - w1[j] - w2[j]) * v[v0[j]] + w1[j] * v[v1[j]] + w2[j] * v[v2[j]];
     }
   }
 
@@ -214,8 +199,13 @@ class BatchShader {
   // The batch and what it is of.
   FragmentBatch batch_;
   std::int32_t object_ = kBackground;  // the objectID of the batch
-  const uvec3* triangles_ = nullptr;
-  const Varyings* varyings_ = nullptr;
+  // The object's triangles as a flat array of vertex indices, and its vertices' varyings as a
+  // flat array of floats (Varyings is 16 floats, no padding): what the gathers index.
+  const std::int32_t* triangle_vertices_ = nullptr;
+  const float* varying_floats_ = nullptr;
+  // The batch's fragments' vertices (vertex k of fragment i: vertex_[k][i], an offset into
+  // varying_floats_).
+  alignas(64) std::int32_t vertex_[3][kBatchSize];
   const TriangleOut* facing_ = nullptr;
   VaryingsRead read_;
 };
@@ -252,14 +242,13 @@ void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Fra
   for (int y = tile.y0; y < tile.y1; ++y) {
     const std::size_t row = hits.index(tile.x0, y);
     const std::int32_t* object = hits.object.data() + row;
-    const std::int32_t* prim = hits.prim.data() + row;
     const std::size_t row_start = out.index(tile.x0, y);
-    // The row as runs of pixels that see the same triangle (or the background).
+    // The row as spans of pixels that see the same object (or the background).
     for (int x = 0; x < width;) {
       int end = x + 1;
-      while (end < width && prim[end] == prim[x] && object[end] == object[x]) ++end;
+      while (end < width && object[end] == object[x]) ++end;
       if (object[x] != kBackground) {
-        shader.add_run(hits, row + std::size_t(x), end - x, std::uint32_t(row_start + x));
+        shader.add_span(hits, row + std::size_t(x), end - x, std::uint32_t(row_start + x));
       } else {
         write_background(out, row_start + x, row_start + end, background, aovs);
       }

@@ -22,11 +22,6 @@ struct Hit {
   bool background() const { return object == kBackground; }
 };
 
-// Elements of a HitBuffer's arrays past its last pixel: the fragment stage reads a run's depths
-// and weights in whole blocks of 16 (fragment_batch.h's kBlock), and the last run of a buffer
-// may end just before its end. They are background, and never part of a pixel.
-inline constexpr std::size_t kHitBufferSlack = 16;
-
 // One Hit per pixel, row by row from the top (the visibility buffer): of the whole image, or of
 // one tile (the renderers find a tile's hits into a small buffer and shade them from there,
 // while they are in cache). It covers pixels [x0, x0 + width) x [y0, y0 + height).
@@ -47,7 +42,7 @@ struct HitBuffer {
   // Covers the w x h pixels from (x, y) on, keeping the storage; the contents are unspecified.
   void cover(int x, int y, int w, int h) {
     x0 = x, y0 = y, width = w, height = h;
-    if (depth.size() < size() + kHitBufferSlack) resize(size(), Hit{});
+    if (depth.size() < size()) resize(size(), Hit{});
   }
   std::size_t size() const { return std::size_t(width) * std::size_t(height); }
   std::size_t index(int x, int y) const { return std::size_t(y - y0) * width + (x - x0); }
@@ -57,7 +52,7 @@ struct HitBuffer {
     depth[i] = h.depth, object[i] = h.object, prim[i] = h.prim, b1[i] = h.b1, b2[i] = h.b2;
   }
   void set(int x, int y, const Hit& h) { set(index(x, y), h); }
-  // The same pixels with the same hits (the slack is no part of a pixel).
+  // The same pixels with the same hits (the arrays may be longer: cover keeps the storage).
   bool operator==(const HitBuffer& o) const {
     const auto same = [n = size()](const auto& a, const auto& b) {
       return std::equal(a.begin(), a.begin() + std::ptrdiff_t(n), b.begin());
@@ -68,9 +63,8 @@ struct HitBuffer {
   }
 
  private:
-  // n pixels and the slack, all `h`.
-  void resize(std::size_t pixels, const Hit& h) {
-    const std::size_t n = pixels + kHitBufferSlack;
+  // n pixels, all `h`.
+  void resize(std::size_t n, const Hit& h) {
     depth.resize(n, h.depth), object.resize(n, h.object), prim.resize(n, h.prim);
     b1.resize(n, h.b1), b2.resize(n, h.b2);
   }

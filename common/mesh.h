@@ -11,6 +11,10 @@
 
 namespace rayster {
 
+// Vertices one mesh may have: the fragment stage indexes a vertex's varyings (16 floats) with
+// 32-bit offsets, as vector gathers do (fragment_stage.cpp).
+inline constexpr std::size_t kMaxVertices = std::size_t(1) << 27;
+
 struct Mesh {
   std::vector<vec3> positions;   // object space, one per vertex
   std::vector<vec3> normals;     // object space, unit length, one per vertex

@@ -382,6 +382,12 @@ Mesh load_obj(const std::string& path) {
     }
   }
 
+  if (mesh.positions.size() > kMaxVertices) {
+    throw InputError(path, "",
+                     fmt::format("the mesh has {} distinct vertices; at most {} are supported",
+                                 mesh.positions.size(), kMaxVertices));
+  }
+
   // Smooth normals over the OBJ's own positions, then handed to the vertices that need one.
   bool any_smooth = false;
   for (const bool smooth : needs_smooth_normal) any_smooth = any_smooth || smooth;
