@@ -31,11 +31,13 @@ FragmentOut shade_hit(const Frame& frame, const Hit& hit) {
 namespace {
 
 // The batch form of the same steps: fragments of one object are collected (fragment_inputs'
-// interpolation, keeping the varyings the program reads), shaded together, then written out.
+// interpolation, keeping the varyings the program reads; blocks of kBlock neighbouring
+// fragments at a time), shaded together, then written out.
 // The per-fragment members are always inlined into shade_tile, so that each of its versions
 // (AVX-512, AVX2, SSE2) compiles them for its own instruction set.
 class BatchShader {
  public:
+  static constexpr int kBlock = 16;  // fragments blended together (one AVX-512 register)
   static constexpr std::int32_t kVaryingFloats = sizeof(Varyings) / sizeof(float);
   // The offset of the last float of the last vertex fits the gathers' 32-bit indices.
   static_assert(kMaxVertices * kVaryingFloats - 1 <=
@@ -129,62 +131,140 @@ class BatchShader {
     }
   }
 
-  // fragment_inputs for m fragments, hits [h, h + m) to the batch's next m places. Every
-  // fragment's triangle is its own (neighbours often share one, but finding out would be a
-  // branch per pixel): its three vertices are looked up per fragment, so these are vector loops
-  // with indexed loads (gathers), one per varying component the program reads.
+  // fragment_inputs for m fragments, hits [h, h + m) to the batch's next m places, kBlock
+  // fragments at a time. A block of fragments on one triangle (a row of a big triangle) reads
+  // the triangle's three vertices once. Any other block, where neighbours may or may not share a
+  // triangle, looks up each fragment's three vertices: vector loops with indexed loads
+  // (gathers), where finding out which pixels share a triangle would be a branch per pixel.
   [[gnu::always_inline]] void collect(const HitBuffer& hits, std::size_t h, int m,
                                       std::uint32_t pixel) {
     FragmentBatch& b = batch_;
-    const int first = b.count;
-    const std::int32_t* __restrict prim = hits.prim.data() + h;
-    const float* __restrict depth = hits.depth.data() + h;
-    std::int32_t* __restrict v0 = vertex_[0] + first;
-    std::int32_t* __restrict v1 = vertex_[1] + first;
-    std::int32_t* __restrict v2 = vertex_[2] + first;
-    for (int j = 0; j < m; ++j) {
-      b.pixel[first + j] = pixel + std::uint32_t(j);
-      b.prim[first + j] = prim[j];
-      b.depth[first + j] = depth[j];
-      // The triangle's vertices, as offsets of their varyings in floats.
-      const std::int32_t t = 3 * prim[j];
-      v0[j] = kVaryingFloats * triangle_vertices_[t];
-      v1[j] = kVaryingFloats * triangle_vertices_[t + 1];
-      v2[j] = kVaryingFloats * triangle_vertices_[t + 2];
+    for (int j = 0; j < m; j += kBlock) {
+      const int n = std::min(kBlock, m - j), i = b.count + j;
+      const std::int32_t* prim = hits.prim.data() + h + std::size_t(j);
+      const float* w1 = hits.b1.data() + h + std::size_t(j);
+      const float* w2 = hits.b2.data() + h + std::size_t(j);
+      copy_hits(prim, hits.depth.data() + h + std::size_t(j), n, pixel + std::uint32_t(j),
+                b.pixel + i, b.prim + i, b.depth + i);
+      if (n == kBlock && one_triangle(prim)) {
+        add_block_on(prim[0], i, w1, w2);
+      } else {
+        add_gathered(prim, i, n, w1, w2);
+      }
     }
-    for (int j = 0; j < m; ++j) {
-      b.front[first + j] = !read_.facing || facing_[std::size_t(prim[j])].front_facing ? 1 : 0;
-    }
-    const float* w1 = hits.b1.data() + h;
-    const float* w2 = hits.b2.data() + h;
-    // fragment_inputs' interpolation, for the varyings the program reads.
-    if (read_.p_eye) blend(b.p_eye, offsetof(Varyings, p_eye), first, m, w1, w2);
-    if (read_.n_eye) blend(b.n_eye, offsetof(Varyings, n_eye), first, m, w1, w2);
-    if (read_.uv) blend(b.uv, offsetof(Varyings, uv), first, m, w1, w2);
-    if (read_.color) blend(b.color, offsetof(Varyings, color), first, m, w1, w2);
-    if (read_.color_back) blend(b.color_back, offsetof(Varyings, color_back), first, m, w1, w2);
     b.count += m;
   }
 
-  // blend(a, b, c, 1 - w1 - w2, w1, w2) for fragments [first, first + m) of the varying at
-  // byte `offset` of Varyings, component by component.
-  template <int N>
-  [[gnu::always_inline]] void blend(float (&arrays)[N][kBatchSize], std::size_t offset,
-                                    int first, int m, const float* w1, const float* w2) {
-    for (int k = 0; k < N; ++k) {
-      blend_component(varying_floats_ + offset / sizeof(float) + k, vertex_[0] + first,
-                      vertex_[1] + first, vertex_[2] + first, w1, w2, m, arrays[k] + first);
+  // A block of kBlock fragments from i on, all on triangle `prim`.
+  [[gnu::always_inline]] void add_block_on(std::int32_t prim, int i, const float* w1,
+                                           const float* w2) {
+    FragmentBatch& b = batch_;
+    const std::int32_t front = !read_.facing || facing_[std::size_t(prim)].front_facing ? 1 : 0;
+    std::fill_n(b.front + i, kBlock, front);
+    const std::int32_t* t = triangle_vertices_ + 3 * prim;
+    const float* v0 = varying_floats_ + kVaryingFloats * t[0];  // the three vertices' varyings
+    const float* v1 = varying_floats_ + kVaryingFloats * t[1];
+    const float* v2 = varying_floats_ + kVaryingFloats * t[2];
+    // fragment_inputs' interpolation, for the varyings the program reads.
+    for_each_read([&](auto& arrays, std::size_t offset) {
+      const std::size_t o = offset / sizeof(float);
+      blend_one(v0 + o, v1 + o, v2 + o, w1, w2, arrays, i);
+    });
+  }
+
+  // n fragments (at most kBlock) from i on, each on its own triangle.
+  [[gnu::always_inline]] void add_gathered(const std::int32_t* prim, int i, int n,
+                                           const float* w1, const float* w2) {
+    FragmentBatch& b = batch_;
+    for (int j = 0; j < n; ++j) {
+      b.front[i + j] = !read_.facing || facing_[std::size_t(prim[j])].front_facing ? 1 : 0;
+    }
+    vertex_offsets(triangle_vertices_, prim, n, vertex_[0], vertex_[1], vertex_[2]);
+    // fragment_inputs' interpolation, for the varyings the program reads.
+    for_each_read([&](auto& arrays, std::size_t offset) {
+      blend_gathered(varying_floats_ + offset / sizeof(float), vertex_[0], vertex_[1],
+                     vertex_[2], w1, w2, n, arrays, i);
+    });
+  }
+
+  // f(arrays, offset) for each varying the program reads: the batch's arrays for it, and its
+  // offset in Varyings in bytes.
+  template <class F>
+  [[gnu::always_inline]] void for_each_read(F&& f) {
+    FragmentBatch& b = batch_;
+    if (read_.p_eye) f(b.p_eye, offsetof(Varyings, p_eye));
+    if (read_.n_eye) f(b.n_eye, offsetof(Varyings, n_eye));
+    if (read_.uv) f(b.uv, offsetof(Varyings, uv));
+    if (read_.color) f(b.color, offsetof(Varyings, color));
+    if (read_.color_back) f(b.color_back, offsetof(Varyings, color_back));
+  }
+
+  // Where n fragments go and what visibility found there: pixels from `pixel` on, and the hits'
+  // primIDs and depths. (The pointers are parameters so that __restrict holds.)
+  [[gnu::always_inline]] static void copy_hits(const std::int32_t* __restrict prim,
+                                               const float* __restrict depth, int n,
+                                               std::uint32_t pixel,
+                                               std::uint32_t* __restrict out_pixel,
+                                               std::int32_t* __restrict out_prim,
+                                               float* __restrict out_depth) {
+    for (int j = 0; j < n; ++j) {
+      out_pixel[j] = pixel + std::uint32_t(j);
+      out_prim[j] = prim[j];
+      out_depth[j] = depth[j];
     }
   }
 
-  // out[j] <- (1 - w1 - w2) v[v0[j]] + w1 v[v1[j]] + w2 v[v2[j]]: one component of a varying,
-  // gathered from the three vertices. (The pointers are parameters so that __restrict holds.)
-  [[gnu::always_inline]] static void blend_component(
+  // The three vertices of each of the n triangles from prim on, as offsets of their varyings
+  // in floats (gathered).
+  [[gnu::always_inline]] static void vertex_offsets(const std::int32_t* __restrict triangles,
+                                                    const std::int32_t* __restrict prim, int n,
+                                                    std::int32_t* __restrict v0,
+                                                    std::int32_t* __restrict v1,
+                                                    std::int32_t* __restrict v2) {
+    for (int j = 0; j < n; ++j) {
+      const std::int32_t t = 3 * prim[j];
+      v0[j] = kVaryingFloats * triangles[t];
+      v1[j] = kVaryingFloats * triangles[t + 1];
+      v2[j] = kVaryingFloats * triangles[t + 2];
+    }
+  }
+
+  // Whether the kBlock hits from prim on are all on one triangle (a few vector instructions).
+  [[gnu::always_inline]] static bool one_triangle(const std::int32_t* __restrict prim) {
+    bool same = true;
+    for (int j = 1; j < kBlock; ++j) same &= prim[j] == prim[0];
+    return same;
+  }
+
+  // out[k][i + j] <- (1 - w1[j] - w2[j]) a[k] + w1[j] b[k] + w2[j] c[k] for the kBlock
+  // fragments j of a block: a varying of N components, a, b and c its values at the triangle's
+  // three vertices. (The pointers are parameters so that __restrict holds.)
+  template <int N>
+  [[gnu::always_inline]] static void blend_one(const float* __restrict a,
+                                               const float* __restrict b,
+                                               const float* __restrict c,
+                                               const float* __restrict w1,
+                                               const float* __restrict w2,
+                                               float (&out)[N][kBatchSize], int i) {
+    for (int j = 0; j < kBlock; ++j) {
+      const float u = w1[j], w = w2[j];
+      for (int k = 0; k < N; ++k) out[k][i + j] = (1.0f - u - w) * a[k] + u * b[k] + w * c[k];
+    }
+  }
+
+  // The same for the n fragments j of a block, each on its own triangle: vertex k of fragment j
+  // has its varyings at v + vk[j] (gathered).
+  template <int N>
+  [[gnu::always_inline]] static void blend_gathered(
       const float* __restrict v, const std::int32_t* __restrict v0,
       const std::int32_t* __restrict v1, const std::int32_t* __restrict v2,
-      const float* __restrict w1, const float* __restrict w2, int m, float* __restrict out) {
-    for (int j = 0; j < m; ++j) {
-      out[j] = (1.0f - w1[j] - w2[j]) * v[v0[j]] + w1[j] * v[v1[j]] + w2[j] * v[v2[j]];
+      const float* __restrict w1, const float* __restrict w2, int n, float (&out)[N][kBatchSize],
+      int i) {
+    for (int j = 0; j < n; ++j) {
+      const float u = w1[j], w = w2[j];
+      for (int k = 0; k < N; ++k) {
+        out[k][i + j] = (1.0f - u - w) * v[v0[j] + k] + u * v[v1[j] + k] + w * v[v2[j] + k];
+      }
     }
   }
 
@@ -203,9 +283,9 @@ class BatchShader {
   // flat array of floats (Varyings is 16 floats, no padding): what the gathers index.
   const std::int32_t* triangle_vertices_ = nullptr;
   const float* varying_floats_ = nullptr;
-  // The batch's fragments' vertices (vertex k of fragment i: vertex_[k][i], an offset into
+  // A block's fragments' vertices (vertex k of fragment j: vertex_[k][j], an offset into
   // varying_floats_).
-  alignas(64) std::int32_t vertex_[3][kBatchSize];
+  alignas(64) std::int32_t vertex_[3][kBlock];
   const TriangleOut* facing_ = nullptr;
   VaryingsRead read_;
 };
