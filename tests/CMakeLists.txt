@@ -38,6 +38,17 @@ endif()
 # `rayster raycast --warped` against both renderers (tests/warped.cmake).
 include(${CMAKE_CURRENT_SOURCE_DIR}/warped.cmake)
 
+# The measured inner loops are vectorized (an optimized build only: -O0 vectorizes nothing).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  find_program(RAYSTER_OBJDUMP objdump REQUIRED)
+  find_program(RAYSTER_NM nm REQUIRED)
+  add_test(NAME "inner loops are vectorized (AVX-512 versions)"
+           COMMAND ${CMAKE_COMMAND}
+                   "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:rayster_common>,|>|$<JOIN:$<TARGET_OBJECTS:rayster_raster>,|>"
+                   -DOBJDUMP=${RAYSTER_OBJDUMP} -DNM=${RAYSTER_NM}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_vectorized.cmake)
+endif()
+
 # Every scene file has its entry in scenes/README.md (and no entry names a missing file).
 add_test(NAME "scenes README has an entry for every scene"
          COMMAND ${CMAKE_COMMAND} -DSCENES=${PROJECT_SOURCE_DIR}/scenes
