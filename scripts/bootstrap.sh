@@ -15,7 +15,7 @@ mode="${1:-}"
 preset="${RAYSTER_PRESET:-release}"
 
 packages=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build g++ binutils pkg-config
   libembree-dev libtbb-dev libglm-dev libopenimageio-dev catch2
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libfmt-dev
   fonts-dejavu-core
