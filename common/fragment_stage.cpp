@@ -252,8 +252,8 @@ class BatchShader {
     }
   }
 
-  // The same for the n fragments j of a block, each on its own triangle: vertex k of fragment j
-  // has its varyings at v + vk[j] (gathered).
+  // The same for the n fragments j of a block, each on its own triangle: the varying's values
+  // at fragment j's three vertices are at v + v0[j], v + v1[j] and v + v2[j] (gathered).
   template <int N>
   [[gnu::always_inline]] static void blend_gathered(
       const float* __restrict v, const std::int32_t* __restrict v0,
