@@ -124,6 +124,47 @@ TEST_CASE("the rasterizer's tile buffers: every AOV, the colour only, the kept h
   CHECK(colour.hits().size() == 0);
 }
 
+// The fragment stage collects a row's fragments 16 at a time: a block on one triangle reads
+// the triangle's vertices once, any other block gathers each fragment's. Both ways, in every
+// program, give what the one-fragment path gives: a scene of big triangles (checker_plane, two
+// textured triangles: rows of one triangle) and one of triangles about a pixel in size
+// (dense_mesh, textured: a new triangle every few pixels).
+TEST_CASE("the fragment stage's two ways of collecting a block agree with shade_hit",
+          "[raster][fragment_stage]") {
+  const std::string name =
+      GENERATE(std::string("checker_plane.json"), std::string("dense_mesh.json"));
+  const ShadingMode mode = GENERATE(ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong);
+  INFO(name << " " << to_string(mode));
+  const Scene scene = scene_at(name, 130, 70);
+  RenderOptions options;
+  options.shading = mode;
+  const Frame frame = make_frame(scene, options);
+  const HitBuffer hits = raster::rasterize(frame);
+
+  // Which kind of block the scene has: the longest row run of one triangle, and how many
+  // neighbours on one object see different triangles.
+  int longest = 0, changes = 0, pairs = 0;
+  for (int y = 0; y < hits.height; ++y) {
+    int run = 1;
+    for (int x = 1; x < hits.width; ++x) {
+      const Hit a = hits.at(x - 1, y), b = hits.at(x, y);
+      const bool same_object = !a.background() && a.object == b.object;
+      run = same_object && a.prim == b.prim ? run + 1 : 1;
+      longest = std::max(longest, same_object ? run : 0);
+      changes += same_object && a.prim != b.prim ? 1 : 0;
+      pairs += same_object ? 1 : 0;
+    }
+  }
+  if (name == "checker_plane.json") {
+    CHECK(longest >= 64);  // rows of whole blocks on one triangle
+  } else {
+    CHECK(changes >= pairs / 4);  // a triangle every 4 pixels or less: few blocks on one
+  }
+
+  raster::Rasterizer r;
+  check_against_shade_hit(frame, hits, r.render(frame));
+}
+
 TEST_CASE("Frame::update reruns the vertex stage into the last frame's arrays", "[vertex_stage]") {
   Scene scene = scene_at("lights.json", 64, 48);
   RenderOptions options;
