@@ -82,6 +82,25 @@ TEST_CASE("a small triangle covers exactly the pixels whose centres it contains"
   CHECK(pixels == std::set<Pixel>{{1, 1}, {2, 1}, {1, 2}});
 }
 
+TEST_CASE("a small triangle covers the same pixels anywhere in its tile and across tile borders",
+          "[raster]") {
+  // The triangle above, moved by whole pixels: inside a tile (also across a multiple of 8
+  // columns, which a narrow triangle's block of 8 need not start at), against the tile's right
+  // edge (where the block starts left of the triangle), straddling the border between two tiles
+  // (each drawing its clipped part), and at the image's last columns.
+  const vec2 a{0.75f, 0.75f}, b{4.25f, 0.75f}, c{0.75f, 4.25f};
+  const int side = kBinTileSize, width = 2 * side, height = side + 8;
+  const int columns[] = {0, 5, 6, side - 9, side - 6, side - 4, side - 3, side - 2, side - 1, width - 4};
+  for (const int dx : columns) {
+    for (const int dy : {0, side - 3}) {
+      INFO("moved by " << dx << ", " << dy);
+      const vec2 d{float(dx), float(dy)};
+      const auto pixels = covered(window_triangle(a + d, b + d, c + d), width, height);
+      CHECK(pixels == std::set<Pixel>{{1 + dx, 1 + dy}, {2 + dx, 1 + dy}, {1 + dx, 2 + dy}});
+    }
+  }
+}
+
 TEST_CASE("the same triangle wound the other way covers the same pixels", "[raster]") {
   const auto pixels = covered(window_triangle({0.75f, 0.75f}, {0.75f, 4.25f}, {4.25f, 0.75f}));
   CHECK(pixels == std::set<Pixel>{{1, 1}, {2, 1}, {1, 2}});
