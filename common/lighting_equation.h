@@ -69,11 +69,26 @@ inline LightKind kind_of(const EyeLight& light) {
   return {light.position.w == 0.0f, light.spot};
 }
 
-// One light at eye-space point p_eye with unit normal N and viewer direction V:
-//   att_i * spot_i * ( a_m a_i + max(n.VP, 0) d_m d_i + f_i max(n.h, 0)^s_m s_m s_i )
-// with every factor kept apart in the result.
-inline LightTerms light_terms(const MaterialTerms& m, const EyeLight& light, LightKind kind,
-                              vec3 p_eye, vec3 N, vec3 V) {
+// One light's share is worked out in three steps, which the batch path runs as three loops (so
+// that the powers, libmvec calls, run in a loop of their own, with few values live across them):
+//   light_geometry   where the light is from the point: att, n.VP, n.h, the spot's cosine
+//   spot_factor, highlight   the two powers: spot_i = c^e_j in the cone, max(n.h, 0)^s_m
+//   combine_terms    att_i * spot_i * ( a_m a_i + max(n.VP, 0) d_m d_i + f_i max(n.h, 0)^s_m s_m s_i )
+// light_terms is the three in a row, for one point.
+
+// The light's geometry at a point: every factor of its share but the two powers.
+struct LightGeometry {
+  float att = 1.0f;       // att_i
+  float cos_spot = 0.0f;  // c = (-VP) . S_j (spots only)
+  float n_dot_vp = 0.0f;  // n.VP (unclamped)
+  float n_dot_h = 0.0f;   // n.h (unclamped)
+  vec3 vp{0.0f};          // L_j = VP, unit, towards the light
+  vec3 h{0.0f};           // H_j, the half vector
+};
+
+// The geometry of one light at eye-space point p_eye with unit normal N and viewer direction V.
+inline LightGeometry light_geometry(const EyeLight& light, LightKind kind, vec3 p_eye, vec3 N,
+                                    vec3 V) {
   // L_j = VP: unit vector from P towards the light; r_j its distance (positional lights).
   // Directional: position.xyz is already the unit direction (lights_to_eye), and the seed says
   // "the attenuation and spotlight terms are ignored": att = spot = 1.
@@ -83,41 +98,65 @@ inline LightTerms light_terms(const MaterialTerms& m, const EyeLight& light, Lig
   // GL_POSITION is homogeneous: the light sits at xyz / w.
   const vec3 to_light = vec3(light.position) / (directional ? 1.0f : light.position.w) - p_eye;
   const float r = glm::length(to_light);
-  const vec3 VP = directional ? vec3(light.position) : to_light * (1.0f / r);
+  LightGeometry g;
+  g.vp = directional ? vec3(light.position) : to_light * (1.0f / r);
   // 1 / (a_j + b_j r_j + c_j r_j^2)
   const float falloff = 1.0f / (light.k0 + light.k1 * r + light.k2 * r * r);
-  const float att = directional ? 1.0f : falloff;
-  // c = (-VP) . S_j; inside the cone (c >= cos beta_j) the spot term is c^e_j, else 0.
-  // max(c, 0): cos(radians(90)) in float is -4e-8, and pow of a negative is NaN.
-  const float c = glm::dot(-VP, light.spot_direction);
-  const float cone = pow_0_0_is_1(std::max(c, 0.0f), light.spot_exponent);
-  const float inside = c >= light.cos_cutoff ? cone : 0.0f;
-  const float spot = kind.spot ? inside : 1.0f;
+  g.att = directional ? 1.0f : falloff;
+  // c = (-VP) . S_j, the cosine of the angle off the spot's axis.
+  g.cos_spot = glm::dot(-g.vp, light.spot_direction);
 
   // H_j = normalize(L_j + V). L_j = -V (light exactly behind the viewer's line) has no half
   // vector; take h = 0 there, so the highlight is 0 (or 1 with shininess 0, as for n.h = 0).
-  const vec3 half = VP + V;
+  const vec3 half = g.vp + V;
   const float half_len = glm::length(half);
-  const vec3 h = half_len > 0.0f ? half * (1.0f / half_len) : vec3(0.0f);
+  g.h = half_len > 0.0f ? half * (1.0f / half_len) : vec3(0.0f);
 
-  const float n_dot_vp = glm::dot(N, VP);
-  const float n_dot_h = glm::dot(N, h);
+  g.n_dot_vp = glm::dot(N, g.vp);
+  g.n_dot_h = glm::dot(N, g.h);
+  return g;
+}
+
+// spot_i from the cosine c: inside the cone (c >= cos beta_j) c^e_j, else 0; 1 for a light
+// that is no spot. max(c, 0): cos(radians(90)) in float is -4e-8, and pow of a negative is NaN.
+inline float spot_factor(const EyeLight& light, LightKind kind, float c) {
+  const float cone = pow_0_0_is_1(std::max(c, 0.0f), light.spot_exponent);
+  const float inside = c >= light.cos_cutoff ? cone : 0.0f;
+  return kind.spot ? inside : 1.0f;
+}
+
+// max(n.h, 0)^s_m, the highlight's falloff.
+inline float highlight(const MaterialTerms& m, float n_dot_h) {
+  return pow_0_0_is_1(std::max(n_dot_h, 0.0f), m.n_s);
+}
+
+// One light's share, every factor kept apart, from its geometry and its two powers:
+//   att_i * spot_i * ( a_m a_i + max(n.VP, 0) d_m d_i + f_i max(n.h, 0)^s_m s_m s_i )
+inline LightTerms combine_terms(const MaterialTerms& m, const EyeLight& light,
+                                const LightGeometry& g, float spot, float highlight) {
   // B_j (DESIGN.md's f_i): 1 on the side of the surface facing the light, else no highlight.
-  const float B = n_dot_vp > 0.0f ? 1.0f : 0.0f;
-
-  const float scale = att * spot;
+  const float B = g.n_dot_vp > 0.0f ? 1.0f : 0.0f;
+  const float scale = g.att * spot;
   LightTerms t;
-  t.ambient = scale * m.k_a * light.ambient;                             // k_a I_La,j
-  t.diffuse = scale * std::max(n_dot_vp, 0.0f) * m.k_d * light.diffuse;  // k_d I_Ld,j (N.L)_+
-  t.specular = scale * B * pow_0_0_is_1(std::max(n_dot_h, 0.0f), m.n_s) * m.k_s *
-               light.specular;  // B_j k_s I_Ls,j (N.H)_+^n_s
-  t.attenuation = att;
+  t.ambient = scale * m.k_a * light.ambient;                               // k_a I_La,j
+  t.diffuse = scale * std::max(g.n_dot_vp, 0.0f) * m.k_d * light.diffuse;  // k_d I_Ld,j (N.L)_+
+  t.specular = scale * B * highlight * m.k_s * light.specular;  // B_j k_s I_Ls,j (N.H)_+^n_s
+  t.attenuation = g.att;
   t.spot = spot;
-  t.n_dot_vp = n_dot_vp;
-  t.n_dot_h = n_dot_h;
-  t.vp = VP;
-  t.h = h;
+  t.n_dot_vp = g.n_dot_vp;
+  t.n_dot_h = g.n_dot_h;
+  t.vp = g.vp;
+  t.h = g.h;
   return t;
+}
+
+// One light at eye-space point p_eye with unit normal N and viewer direction V, every factor
+// kept apart in the result.
+inline LightTerms light_terms(const MaterialTerms& m, const EyeLight& light, LightKind kind,
+                              vec3 p_eye, vec3 N, vec3 V) {
+  const LightGeometry g = light_geometry(light, kind, p_eye, N, V);
+  return combine_terms(m, light, g, spot_factor(light, kind, g.cos_spot),
+                       highlight(m, g.n_dot_h));
 }
 
 // e_m + a_m * A_global: what every point gets before any light.
