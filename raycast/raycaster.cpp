@@ -53,10 +53,6 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   const Frame& frame = scene.frame();
   // lecture 01: for each pixel center P_ij
   // Seed: For each pixel center P_ij (16 of them, a 4x4 block, at once: packets.h)
-  // Seed: Send ray from eye point (COP), C, through P_ij into scene.
-  // The camera scales the direction so that t is the eye depth, and clips t to [near, far]
-  // exactly as the rasterizer's near and far planes do.
-  const auto ray_of = [&](int x, int y) { return cast_ray(frame, x, y); };
   // Seed: Intersect ray with each object. Select nearest intersection.
   // (Embree's BVH visits only the objects the ray can reach, and keeps the nearest hit in
   // [tnear, tfar], shrinking tfar as it goes.) Each row of the block is four neighbouring
@@ -74,7 +70,12 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
       }
     }
   };
-  trace_packets(scene.handle(), tile, ray_of, record);
+  // Seed: Send ray from eye point (COP), C, through P_ij into scene.
+  // The camera scales the direction so that t is the eye depth, and clips t to [near, far]
+  // exactly as the rasterizer's near and far planes do.
+  with_cast_rays(frame, [&](const auto& ray_of) {
+    trace_packets(scene.handle(), tile, ray_of, record);
+  });
 }
 
 HitBuffer raycast(const EmbreeScene& scene) {

@@ -51,6 +51,20 @@ inline Ray cast_ray(const Frame& frame, int x, int y) {
   return ray;
 }
 
+// Calls f(ray_of) with the render's rays as a function ray_of(x, y): cast_ray, decided once
+// rather than per ray. Without a mutation (every real render) it is Camera::pixel_ray itself,
+// the very rays of the benchmark's bare loop.
+template <class F>
+void with_cast_rays(const Frame& frame, F&& f) {
+  const Mutations& mutations = frame.options.mutations;
+  if (!mutations.pixel_corner_rays && !mutations.no_near_clip) {
+    const Camera& camera = frame.camera;
+    f([&camera](int x, int y) { return camera.pixel_ray(x, y); });
+  } else {
+    f([&frame](int x, int y) { return cast_ray(frame, x, y); });
+  }
+}
+
 // Finds the visible surface at every pixel of `tile` and writes it into `hits` (the image's
 // buffer, or one covering the tile: HitBuffer::cover): 4x4 packets through rtcIntersect16. A pixel's hit depends only on its packet, never
 // on the thread that traced it.
