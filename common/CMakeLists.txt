@@ -21,9 +21,8 @@ target_compile_options(rayster_common PRIVATE -fno-math-errno -fno-trapping-math
 # would fuse w0 a + w1 b + w2 c into FMAs and round differently from the one-fragment path
 # (fragment_inputs, which --explain and the tests read). Unfused, every blended varying and the
 # N AOV are bit-identical in both paths (tests/test_render_buffers.cpp checks it).
-# It reads each fragment's vertices with vector gathers, which GCC 12 emits only when tuning for
-# a CPU with fast ones: tuned for the Xeons (Ice Lake server and later) these machines are. The
-# tuning changes no instruction set (shade_tile's versions still run on any x86-64) and, since
-# it would otherwise prefer 256-bit vectors, the AVX-512 version keeps its 512-bit ones.
+# Its blend of a block of fragments on one triangle runs across 16 fragments: in the AVX-512
+# version of shade_tile 512-bit vectors, which GCC would otherwise avoid when tuning for a
+# generic CPU (tests/check_vectorized.cmake checks the vector code is there).
 set_source_files_properties(fragment_stage.cpp PROPERTIES COMPILE_OPTIONS
-                            "-ffp-contract=off;-mtune=icelake-server;-mprefer-vector-width=512")
+                            "-ffp-contract=off;-mprefer-vector-width=512")

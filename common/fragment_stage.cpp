@@ -6,6 +6,7 @@
 
 #include "common/fragment_batch.h"
 #include "common/framebuffer_tile.h"
+#include "common/transpose.h"
 
 namespace rayster {
 
@@ -39,10 +40,15 @@ class BatchShader {
  public:
   static constexpr int kBlock = 16;  // fragments blended together (one AVX-512 register)
   static constexpr std::int32_t kVaryingFloats = sizeof(Varyings) / sizeof(float);
-  // The offset of the last float of the last vertex fits the gathers' 32-bit indices.
-  static_assert(kMaxVertices * kVaryingFloats - 1 <=
-                    std::size_t(std::numeric_limits<std::int32_t>::max()),
-                "every varying float of a mesh has a 32-bit offset");
+  // Varyings is two halves of 8 floats, p_eye n_eye uv and color color_back, each blended
+  // whole (add_each), and each float k of it has its array in the batch (rows_[k]).
+  static constexpr int kHalf = 8;
+  static_assert(offsetof(Varyings, n_eye) == 3 * sizeof(float) &&
+                    offsetof(Varyings, uv) == 6 * sizeof(float) &&
+                    offsetof(Varyings, color) == kHalf * sizeof(float) &&
+                    offsetof(Varyings, color_back) == 12 * sizeof(float) &&
+                    kVaryingFloats == 2 * kHalf,
+                "Varyings is p_eye n_eye uv | color color_back, 8 floats each");
 
   BatchShader(const Frame& frame, FramebufferTile& out, bool aovs)
       : frame_(frame),
@@ -51,7 +57,14 @@ class BatchShader {
         z_(out.z.data()),
         object_id_(out.object_id.data()),
         prim_id_(out.prim_id.data()),
-        normal_(out.normal.data()) {}
+        normal_(out.normal.data()) {
+    FragmentBatch& b = batch_;
+    float* const rows[kVaryingFloats] = {
+        b.p_eye[0], b.p_eye[1], b.p_eye[2], b.n_eye[0], b.n_eye[1], b.n_eye[2],
+        b.uv[0],    b.uv[1],    b.color[0], b.color[1], b.color[2], b.color[3],
+        b.color_back[0], b.color_back[1], b.color_back[2], b.color_back[3]};
+    std::copy_n(rows, kVaryingFloats, rows_);
+  }
   BatchShader(const BatchShader&) = delete;
   BatchShader& operator=(const BatchShader&) = delete;
 
@@ -95,6 +108,8 @@ class BatchShader {
     varying_floats_ = reinterpret_cast<const float*>(o.varyings.data());
     facing_ = o.triangles.data();
     read_ = varyings_read(frame_.options.shading, o.uniforms, aovs_);
+    reads_half_[0] = read_.p_eye || read_.n_eye || read_.uv;
+    reads_half_[1] = read_.color || read_.color_back;
     batch_.normal_aov = aovs_;
   }
 
@@ -133,9 +148,9 @@ class BatchShader {
 
   // fragment_inputs for m fragments, hits [h, h + m) to the batch's next m places, kBlock
   // fragments at a time. A block of fragments on one triangle (a row of a big triangle) reads
-  // the triangle's three vertices once. Any other block, where neighbours may or may not share a
-  // triangle, looks up each fragment's three vertices: vector loops with indexed loads
-  // (gathers), where finding out which pixels share a triangle would be a branch per pixel.
+  // the triangle's three vertices once and blends across the fragments. Any other block, where
+  // neighbours may or may not share a triangle, blends each fragment's own three vertices
+  // (finding out which pixels share a triangle would be a branch per pixel).
   [[gnu::always_inline]] void collect(const HitBuffer& hits, std::size_t h, int m,
                                       std::uint32_t pixel) {
     FragmentBatch& b = batch_;
@@ -149,7 +164,7 @@ class BatchShader {
       if (n == kBlock && one_triangle(prim)) {
         add_block_on(prim[0], i, w1, w2);
       } else {
-        add_gathered(prim, i, n, w1, w2);
+        add_each(prim, i, n, w1, w2);
       }
     }
     b.count += m;
@@ -172,19 +187,29 @@ class BatchShader {
     });
   }
 
-  // n fragments (at most kBlock) from i on, each on its own triangle.
-  [[gnu::always_inline]] void add_gathered(const std::int32_t* prim, int i, int n,
-                                           const float* w1, const float* w2) {
+  // n fragments (at most kBlock) from i on, each on its own triangle. For each half of Varyings
+  // that the program reads: each fragment's three vertices' 8 floats are loaded whole and
+  // blended (blend_each, 8 lanes at once), then turned into the batch's arrays, 8 fragments at
+  // a time (transpose_8x8). One load per vertex, where a loop across fragments would load
+  // every float of every vertex on its own (a gather).
+  [[gnu::always_inline]] void add_each(const std::int32_t* prim, int i, int n, const float* w1,
+                                       const float* w2) {
     FragmentBatch& b = batch_;
     for (int j = 0; j < n; ++j) {
       b.front[i + j] = !read_.facing || facing_[std::size_t(prim[j])].front_facing ? 1 : 0;
     }
-    vertex_offsets(triangle_vertices_, prim, n, vertex_[0], vertex_[1], vertex_[2]);
-    // fragment_inputs' interpolation, for the varyings the program reads.
-    for_each_read([&](auto& arrays, std::size_t offset) {
-      blend_gathered(varying_floats_ + offset / sizeof(float), vertex_[0], vertex_[1],
-                     vertex_[2], w1, w2, n, arrays, i);
-    });
+    for (int half = 0; half < 2; ++half) {
+      if (!reads_half_[half]) continue;
+      blend_each(triangle_vertices_, varying_floats_ + kHalf * half, prim, w1, w2, n, blended_);
+      float* const* rows = rows_ + kHalf * half;
+      if (n == kBlock) {
+        transpose_8x8(blended_, rows, i);
+        transpose_8x8(blended_ + kHalf * 8, rows, i + 8);
+      } else {  // the last fragments of a span: the transposes would write past the batch
+        for (int j = 0; j < n; ++j)
+          for (int k = 0; k < kHalf; ++k) rows[k][i + j] = blended_[kHalf * j + k];
+      }
+    }
   }
 
   // f(arrays, offset) for each varying the program reads: the batch's arrays for it, and its
@@ -214,21 +239,6 @@ class BatchShader {
     }
   }
 
-  // The three vertices of each of the n triangles from prim on, as offsets of their varyings
-  // in floats (gathered).
-  [[gnu::always_inline]] static void vertex_offsets(const std::int32_t* __restrict triangles,
-                                                    const std::int32_t* __restrict prim, int n,
-                                                    std::int32_t* __restrict v0,
-                                                    std::int32_t* __restrict v1,
-                                                    std::int32_t* __restrict v2) {
-    for (int j = 0; j < n; ++j) {
-      const std::int32_t t = 3 * prim[j];
-      v0[j] = kVaryingFloats * triangles[t];
-      v1[j] = kVaryingFloats * triangles[t + 1];
-      v2[j] = kVaryingFloats * triangles[t + 2];
-    }
-  }
-
   // Whether the kBlock hits from prim on are all on one triangle (a few vector instructions).
   [[gnu::always_inline]] static bool one_triangle(const std::int32_t* __restrict prim) {
     bool same = true;
@@ -252,18 +262,24 @@ class BatchShader {
     }
   }
 
-  // The same for the n fragments j of a block, each on its own triangle: the varying's values
-  // at fragment j's three vertices are at v + v0[j], v + v1[j] and v + v2[j] (gathered).
-  template <int N>
-  [[gnu::always_inline]] static void blend_gathered(
-      const float* __restrict v, const std::int32_t* __restrict v0,
-      const std::int32_t* __restrict v1, const std::int32_t* __restrict v2,
-      const float* __restrict w1, const float* __restrict w2, int n, float (&out)[N][kBatchSize],
-      int i) {
+  // out[8 j + k] <- (1 - w1[j] - w2[j]) a[k] + w1[j] b[k] + w2[j] c[k] for the n fragments j
+  // of a block and k in [0, 8): a, b and c are the 8 floats from v on of the three vertices of
+  // fragment j's triangle (v: a half of the first vertex's Varyings). The same sums, in the
+  // same order, as blend_one and fragment_inputs.
+  [[gnu::always_inline]] static void blend_each(const std::int32_t* __restrict triangles,
+                                                const float* __restrict v,
+                                                const std::int32_t* __restrict prim,
+                                                const float* __restrict w1,
+                                                const float* __restrict w2, int n,
+                                                float* __restrict out) {
     for (int j = 0; j < n; ++j) {
+      const std::int32_t* t = triangles + 3 * std::ptrdiff_t(prim[j]);
+      const float* a = v + kVaryingFloats * std::ptrdiff_t(t[0]);
+      const float* b = v + kVaryingFloats * std::ptrdiff_t(t[1]);
+      const float* c = v + kVaryingFloats * std::ptrdiff_t(t[2]);
       const float u = w1[j], w = w2[j];
-      for (int k = 0; k < N; ++k) {
-        out[k][i + j] = (1.0f - u - w) * v[v0[j] + k] + u * v[v1[j] + k] + w * v[v2[j] + k];
+      for (int k = 0; k < kHalf; ++k) {
+        out[kHalf * j + k] = (1.0f - u - w) * a[k] + u * b[k] + w * c[k];
       }
     }
   }
@@ -280,12 +296,12 @@ class BatchShader {
   FragmentBatch batch_;
   std::int32_t object_ = kBackground;  // the objectID of the batch
   // The object's triangles as a flat array of vertex indices, and its vertices' varyings as a
-  // flat array of floats (Varyings is 16 floats, no padding): what the gathers index.
+  // flat array of floats (Varyings is 16 floats, no padding).
   const std::int32_t* triangle_vertices_ = nullptr;
   const float* varying_floats_ = nullptr;
-  // A block's fragments' vertices (vertex k of fragment j: vertex_[k][j], an offset into
-  // varying_floats_).
-  alignas(64) std::int32_t vertex_[3][kBlock];
+  bool reads_half_[2] = {false, false};  // the program reads a varying of this half
+  float* rows_[kVaryingFloats];           // the batch's array of each float of Varyings
+  alignas(64) float blended_[kBlock * kHalf];  // a block's blended half, fragment by fragment
   const TriangleOut* facing_ = nullptr;
   VaryingsRead read_;
 };

@@ -4,7 +4,9 @@
 # compiled objects and fails when one of them has lost its vector code:
 #
 #   lighting_batch.cpp   calls libmvec's 16-lane exp2f and log2f (the powers of the lighting)
-#   fragment_stage.cpp   gathers 16 floats at a time (each fragment's vertices' varyings)
+#   fragment_stage.cpp   blends a whole vertex half (8 floats) at a time and transposes blocks
+#                        of them with 8-lane shuffles (a block of fragments on many
+#                        triangles), and blends 16 fragments at a time (a block on one)
 #   rasterize.cpp        compares 8 doubles at a time (the edge functions of a block of pixels)
 #
 #   cmake -DOBJECTS=a.o|b.o|... -DOBJDUMP=objdump -DNM=nm -P check_vectorized.cmake
@@ -40,5 +42,13 @@ endfunction()
 
 expect(lighting_batch.cpp ${NM} "" "_ZGVeN16v_exp2f" "the lighting's powers (exp2f)")
 expect(lighting_batch.cpp ${NM} "" "_ZGVeN16v_log2f" "the lighting's powers (log2f)")
-expect(fragment_stage.cpp ${OBJDUMP} "-d" "vgatherdps[^\n]*%zmm" "the fragment stage's blend")
+# In shade_tile's AVX-512 version, 8-lane (ymm) arithmetic is the per-fragment blend and its
+# transposition: the blend across fragments uses 16 lanes (zmm).
+set(shade_tile_v4 "--disassemble=_ZN7rayster10shade_tileERKNS_5FrameERKNS_9HitBufferERKNS_4TileERNS_11FramebufferE.arch_x86_64_v4")
+expect(fragment_stage.cpp ${OBJDUMP} "${shade_tile_v4}" "vmulps[ \t]+[-0-9a-fx]*\\([^\n]*%ymm"
+       "the fragment stage's blend of each fragment's vertices (blend_each)")
+expect(fragment_stage.cpp ${OBJDUMP} "${shade_tile_v4}" "vunpcklps[^\n]*%ymm"
+       "the fragment stage's transposition (transpose_8x8)")
+expect(fragment_stage.cpp ${OBJDUMP} "${shade_tile_v4}" "vmulps[^\n]*%zmm"
+       "the fragment stage's blend of a block on one triangle (blend_one)")
 expect(rasterize.cpp ${OBJDUMP} "-d" "vcmp[a-z]*pd[^\n]*%zmm" "the rasterizer's inner loop")

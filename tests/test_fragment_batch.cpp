@@ -7,13 +7,16 @@
 //
 // The two may differ only by the vector powf's rounding (libmvec against glibc's scalar powf,
 // each within a couple of ulp), far below 1e-5 on colours in [0, 1].
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <iterator>
 #include <string>
 
 #include "common/fragment_stage.h"
 #include "common/frame.h"
 #include "common/gouraud.h"
 #include "common/scene_loader.h"
+#include "common/transpose.h"
 #include "raycast/embree_scene.h"
 #include "raycast/raycaster.h"
 
@@ -104,4 +107,20 @@ TEST_CASE("Gouraud vertex colours lit in runs match the scalar vertex shader", "
   INFO("vertices " << vertices << ", worst colour " << worst);
   CHECK(vertices > 100);
   CHECK(worst <= kTolerance);
+}
+
+// The fragment stage's step from each fragment's blended vertex floats to the batch's arrays.
+TEST_CASE("transpose_8x8 turns 8 rows of 8 floats into 8 columns, at any offset",
+          "[fragment_stage]") {
+  float rows[64];
+  for (int j = 0; j < 64; ++j) rows[j] = float(100 * (j / 8) + j % 8);  // row r, column c: 100 r + c
+  float columns[8][11];
+  for (auto& column : columns) std::fill(std::begin(column), std::end(column), -1.0f);
+  float* out[8];
+  for (int k = 0; k < 8; ++k) out[k] = columns[k];
+  transpose_8x8(rows, out, 3);
+  for (int k = 0; k < 8; ++k) {
+    for (int j = 0; j < 8; ++j) CHECK(columns[k][3 + j] == float(100 * j + k));
+    for (int j : {0, 1, 2}) CHECK(columns[k][j] == -1.0f);  // nothing before the offset
+  }
 }
