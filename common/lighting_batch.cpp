@@ -1,9 +1,10 @@
 // lighting_batch.cpp: shade_opengl over a batch (lighting_batch.h). The equation's lines are
 // lighting_equation.h's, the very ones lighting.cpp runs for one point; only the loop order
 // differs: here "for each light: for each point", so that the inner loop is straight-line code
-// over arrays, which GCC vectorizes (calling libmvec's vector exp2f and log2f). A light's share
-// is three such loops (lighting_equation.h's three steps: geometry, powers, sum), and the
-// viewer's direction is worked out once for all lights. shade_opengl is
+// over arrays, which GCC vectorizes. A light's share is three such steps (lighting_equation.h's:
+// geometry, powers, sum), and the viewer's direction is worked out once for all lights. The
+// powers are loops of their own: for a whole exponent one loop per squaring step, for any other
+// one loop calling libmvec's vector exp2f and log2f. shade_opengl is
 // compiled for three instruction sets (AVX-512, AVX2, baseline SSE2) and the loader picks the
 // best the machine has, so one binary runs everywhere at its best.
 #include "common/lighting_batch.h"
@@ -34,6 +35,7 @@ constexpr int kChunk = 256;  // points lit together (a fragment batch: fragment_
 struct Scratch {
   alignas(64) float vx[kChunk], vy[kChunk], vz[kChunk];  // V, with a local viewer
   alignas(64) float att[kChunk], cos_spot[kChunk], n_dot_vp[kChunk], n_dot_h[kChunk];
+  alignas(64) float base[kChunk], squares[kChunk], cone[kChunk];  // the powers'
   alignas(64) float spot[kChunk], highlight[kChunk];
 };
 
@@ -80,18 +82,50 @@ template <bool kLocalViewer, bool kDirectional, bool kSpot>
   }
 }
 
-// Step 2: the powers, in a loop of their own (libmvec's vector calls, with few values live).
+// r[i] <- r[i] b[i] and b[i] <- b[i] b[i]: one step of the squaring (lighting_equation.h) for
+// every point.
+[[gnu::always_inline]] inline void multiply_all(int count, float* __restrict r,
+                                                const float* __restrict b) {
+  for (int i = 0; i < count; ++i) r[i] *= b[i];
+}
+[[gnu::always_inline]] inline void square_all(int count, float* __restrict b) {
+  for (int i = 0; i < count; ++i) b[i] *= b[i];
+}
+
+// out[i] <- pow_0_0_is_1(x[i], e), the exponent the same for every point: for a whole exponent
+// the squaring's steps, each one loop over the points (`b` holds the squares); any other, one
+// loop of pow_exp2 (libmvec's vector calls).
+[[gnu::always_inline]] inline void powers_of(int count, const float* __restrict x, float e,
+                                             float* __restrict out, float* __restrict b) {
+  const int n = lighting::whole_exponent(e);
+  if (n == 0) {
+    for (int i = 0; i < count; ++i) out[i] = lighting::pow_exp2(x[i], e);
+    return;
+  }
+  const float floor = lighting::whole_floor(n);
+  for (int i = 0; i < count; ++i) {
+    out[i] = 1.0f;
+    b[i] = lighting::whole_base(x[i], floor);
+  }
+  lighting::squaring_steps(n, [&] { multiply_all(count, out, b); }, [&] { square_all(count, b); });
+}
+
+// Step 2: the powers, in loops of their own.
 template <bool kSpot>
 [[gnu::always_inline]] inline void powers(const lighting::MaterialTerms& k, const EyeLight& light,
                                           int count, Scratch& s) {
   const float* __restrict cos_spot = s.cos_spot;
   const float* __restrict n_dot_h = s.n_dot_h;
+  float* __restrict base = s.base;
+  float* __restrict cone = s.cone;
   float* __restrict spot = s.spot;
-  float* __restrict highlight = s.highlight;
-  for (int i = 0; i < count; ++i) highlight[i] = lighting::highlight(k, n_dot_h[i]);
+  for (int i = 0; i < count; ++i) base[i] = lighting::highlight_base(n_dot_h[i]);
+  powers_of(count, base, k.n_s, s.highlight, s.squares);  // max(n.h, 0)^s_m
   if constexpr (kSpot) {
+    for (int i = 0; i < count; ++i) base[i] = lighting::cone_base(cos_spot[i]);
+    powers_of(count, base, light.spot_exponent, cone, s.squares);  // max(c, 0)^e_j
     for (int i = 0; i < count; ++i) {
-      spot[i] = lighting::spot_factor(light, {false, true}, cos_spot[i]);
+      spot[i] = lighting::spot_factor(light, {false, true}, cos_spot[i], cone[i]);
     }
   }
 }

@@ -6,8 +6,10 @@
 //                       everything here is branch-free per fragment, so the loop over fragments
 //                       compiles to SIMD code (libmvec's vector exp2f and log2f included)
 //
-// The two differ only in which exp2f and log2f they call (glibc's scalar or vector ones, both
-// within an ulp or two), so a rendered pixel and its --explain agree to about 1e-7.
+// The two differ only in rounding: where GCC fuses a product and a sum (the batch's AVX2 and
+// AVX-512 versions), and in which exp2f and log2f a fractional exponent's power calls (glibc's
+// scalar or vector ones, both within an ulp or two). A rendered pixel and its --explain agree
+// to about 1e-7.
 #pragma once
 
 #include <cmath>
@@ -25,21 +27,67 @@ namespace rayster::lighting {
 // "max(n.h, 0)^s_m with s_m = 0 is 1": with shininess 0 the highlight is f_i * s_m * s_i over
 // the whole lit side, and a spot exponent of 0 gives a uniform cone.
 //
-// Worked out as 2^(e log2 x), the identity a pow function uses inside, spelled out so that it
-// stays branch-free and vectorizes into libmvec's exp2f and log2f. Powers under 2^-126 (the
-// smallest normal float, 1e-38) are 0: x at or under floor = 2^(-126 / e) gives 0. That keeps
-// every input in the vector functions' fast range (their slow path, for log2 0 and denormal
-// results, costs as much as the whole loop). Measured on a batch with some x = 0: about 7
-// times as fast as libmvec's powf, and within 2e-8 of it on [0, 1] with e = 40.
+// Two ways, chosen by the exponent (the same for every point of a batch):
+//   - a whole exponent n in [1, 128], as GL_SHININESS and GL_SPOT_EXPONENT nearly always are:
+//     repeated squaring (pow_whole), a handful of products;
+//   - any other: 2^(e log2 x) (pow_exp2), the identity a pow function uses inside.
+// Both are within a few parts in 10^6 of powf (each product or call rounds once), and both
+// give 0 for powers under 2^-126 (the smallest normal float, 1e-38): x at or under
+// floor = 2^(-126 / e) gives 0. That keeps every product and every vector call's input in the
+// fast range (a product with a denormal result, or libmvec's slow path for log2 0 and denormal
+// results, costs as much as the whole loop).
+
+// The whole exponents worked out by squaring (GL's range for both exponents is [0, 128]).
+inline constexpr int kMaxWholeExponent = 128;
+
+// n if e is a whole number in [1, kMaxWholeExponent], else 0.
+inline int whole_exponent(float e) {
+  return e >= 1.0f && e <= float(kMaxWholeExponent) && e == std::floor(e) ? int(e) : 0;
+}
+
+// The steps of x^n by repeated squaring, n >= 1: with r = 1 and b = x, for each bit of n from
+// the lowest, multiply() (r <- r b) if it is set, then square() (b <- b b) while higher bits
+// remain. x^40: b = x, x^2, x^4, x^8 (r = x^8), x^16, x^32 (r = x^40). One definition for the
+// single point (pow_whole) and the batch (lighting_batch.cpp), so the two multiply alike.
+template <class Multiply, class Square>
+inline void squaring_steps(int n, Multiply&& multiply, Square&& square) {
+  for (int bits = n;;) {
+    if (bits & 1) multiply();
+    bits >>= 1;
+    if (bits == 0) return;
+    square();
+  }
+}
+
+// floor for a whole exponent n: x <= floor means x^n <= 2^-126.
+inline float whole_floor(int n) { return ::exp2f(-126.0f / float(n)); }
+// The squaring's starting b: x, or 0 at or under floor (so that b b never goes denormal).
+inline float whole_base(float x, float floor) { return x > floor ? x : 0.0f; }
+
+// x^n for a whole exponent n >= 1 (whole_exponent), by squaring.
+inline float pow_whole(float x, int n) {
+  float r = 1.0f, b = whole_base(x, whole_floor(n));
+  squaring_steps(n, [&] { r *= b; }, [&] { b *= b; });
+  return r;
+}
+
+// x^e as 2^(e log2 x), spelled out so that it stays branch-free and vectorizes into libmvec's
+// exp2f and log2f. Measured on a batch with some x = 0: about 7 times as fast as libmvec's
+// powf, and within 2e-8 of it on [0, 1] with e = 40.
 // (`keep` multiplies rather than selects: with a select GCC moves the two calls under the
 // condition, and a loop with a call under a condition does not vectorize. For the same reason
 // floor is not chosen by a test of e, and the input is not clamped to a constant: GCC folds the
 // call through a select with a constant arm.)
-inline float pow_0_0_is_1(float x, float e) {
+inline float pow_exp2(float x, float e) {
   const float floor = ::exp2f(-126.0f / e);  // one call for a whole batch (e = 0: floor 0)
   const float p = ::exp2f(e * ::log2f(x > floor ? x : floor));
   const float keep = x > floor ? 1.0f : 0.0f;
   return e == 0.0f ? 1.0f : p * keep;
+}
+
+inline float pow_0_0_is_1(float x, float e) {
+  const int n = whole_exponent(e);
+  return n > 0 ? pow_whole(x, n) : pow_exp2(x, e);
 }
 
 // V: towards the viewer. A local viewer looks from the eye (the seed's V <- normalize(-v_e));
@@ -72,7 +120,8 @@ inline LightKind kind_of(const EyeLight& light) {
 // One light's share is worked out in three steps, which the batch path runs as three loops (so
 // that the powers, libmvec calls, run in a loop of their own, with few values live across them):
 //   light_geometry   where the light is from the point: att, n.VP, n.h, the spot's cosine
-//   spot_factor, highlight   the two powers: spot_i = c^e_j in the cone, max(n.h, 0)^s_m
+//   pow_0_0_is_1     the two powers: max(c, 0)^e_j (spot_factor: in the cone or not) and
+//                    max(n.h, 0)^s_m
 //   combine_terms    att_i * spot_i * ( a_m a_i + max(n.VP, 0) d_m d_i + f_i max(n.h, 0)^s_m s_m s_i )
 // light_terms is the three in a row, for one point.
 
@@ -117,17 +166,16 @@ inline LightGeometry light_geometry(const EyeLight& light, LightKind kind, vec3 
   return g;
 }
 
-// spot_i from the cosine c: inside the cone (c >= cos beta_j) c^e_j, else 0; 1 for a light
-// that is no spot. max(c, 0): cos(radians(90)) in float is -4e-8, and pow of a negative is NaN.
-inline float spot_factor(const EyeLight& light, LightKind kind, float c) {
-  const float cone = pow_0_0_is_1(std::max(c, 0.0f), light.spot_exponent);
+// The bases of the two powers: max(c, 0) for the spot (cos(radians(90)) in float is -4e-8,
+// and pow of a negative is NaN) and max(n.h, 0) for the highlight.
+inline float cone_base(float cos_spot) { return std::max(cos_spot, 0.0f); }
+inline float highlight_base(float n_dot_h) { return std::max(n_dot_h, 0.0f); }
+
+// spot_i from the cosine c and cone = max(c, 0)^e_j: inside the cone (c >= cos beta_j) cone,
+// else 0; 1 for a light that is no spot.
+inline float spot_factor(const EyeLight& light, LightKind kind, float c, float cone) {
   const float inside = c >= light.cos_cutoff ? cone : 0.0f;
   return kind.spot ? inside : 1.0f;
-}
-
-// max(n.h, 0)^s_m, the highlight's falloff.
-inline float highlight(const MaterialTerms& m, float n_dot_h) {
-  return pow_0_0_is_1(std::max(n_dot_h, 0.0f), m.n_s);
 }
 
 // One light's share, every factor kept apart, from its geometry and its two powers:
@@ -155,8 +203,9 @@ inline LightTerms combine_terms(const MaterialTerms& m, const EyeLight& light,
 inline LightTerms light_terms(const MaterialTerms& m, const EyeLight& light, LightKind kind,
                               vec3 p_eye, vec3 N, vec3 V) {
   const LightGeometry g = light_geometry(light, kind, p_eye, N, V);
-  return combine_terms(m, light, g, spot_factor(light, kind, g.cos_spot),
-                       highlight(m, g.n_dot_h));
+  const float cone = pow_0_0_is_1(cone_base(g.cos_spot), light.spot_exponent);
+  const float highlight = pow_0_0_is_1(highlight_base(g.n_dot_h), m.n_s);  // max(n.h, 0)^s_m
+  return combine_terms(m, light, g, spot_factor(light, kind, g.cos_spot, cone), highlight);
 }
 
 // e_m + a_m * A_global: what every point gets before any light.

@@ -10,6 +10,7 @@
 
 #include "tests/check_near.h"
 #include "common/lighting.h"
+#include "common/lighting_equation.h"
 
 using namespace rayster;
 
@@ -406,4 +407,40 @@ TEST_CASE("lights add up, and no lights leave emission plus global ambient", "[l
   const LightingTerms t = lighting_terms(m, model, lights, p, n);
   CHECK(t.lights.size() == 2);
   CHECK_NEAR(t.color, vec4(0.54f, 0.64f, 0.74f, 1.0f));
+}
+
+TEST_CASE("the powers: whole exponents by squaring, others through exp2 and log2, agree with pow",
+          "[lighting]") {
+  using lighting::pow_0_0_is_1;
+  CHECK(lighting::whole_exponent(40.0f) == 40);
+  CHECK(lighting::whole_exponent(1.0f) == 1);
+  CHECK(lighting::whole_exponent(128.0f) == 128);
+  for (float e : {0.0f, 0.5f, 40.5f, 129.0f, -3.0f}) CHECK(lighting::whole_exponent(e) == 0);
+
+  // Each product of the squaring rounds once, and squaring doubles the error so far: x^n is
+  // within about n rounding steps (n * 2^-24, relative) of the exact power.
+  for (int n : {1, 2, 3, 7, 10, 40, 64, 127, 128}) {
+    for (int i = 1; i <= 100; ++i) {
+      const float x = float(i) / 100.0f;
+      const double exact = std::pow(double(x), double(n));
+      const float got = pow_0_0_is_1(x, float(n));
+      INFO("x = " << x << ", n = " << n);
+      if (exact <= 0x1p-126) {
+        CHECK(got <= 0x1p-126f);  // at or under the smallest normal float: 0, or about it
+      } else {
+        CHECK(std::abs(got - exact) <= exact * (double(n) + 1.0) * 0x1p-24);
+      }
+    }
+    CHECK(pow_0_0_is_1(0.0f, float(n)) == 0.0f);
+    CHECK(pow_0_0_is_1(1.0f, float(n)) == 1.0f);
+  }
+  // 0.05^30 = 9.3e-40 is under 2^-126: 0, not a denormal.
+  CHECK(pow_0_0_is_1(0.05f, 30.0f) == 0.0f);
+  CHECK(pow_0_0_is_1(0.05f, 29.0f) > 0.0f);  // 1.9e-38, just over it
+  // A fractional exponent, and 0^0 = 1.
+  for (float x : {0.1f, 0.5f, 0.9f}) {
+    CHECK(pow_0_0_is_1(x, 2.5f) == Approx(std::pow(x, 2.5f)).epsilon(1e-6));
+  }
+  CHECK(pow_0_0_is_1(0.0f, 0.0f) == 1.0f);
+  CHECK(pow_0_0_is_1(0.5f, 0.0f) == 1.0f);
 }
