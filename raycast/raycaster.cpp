@@ -47,6 +47,25 @@ inline void store_lanes(const PacketHits& h, int lane, int n, HitBuffer& hits, s
   copy(h.b2, hits.b2);
 }
 
+// The traced packet of the 4x4 block at (x0, y0) to `hits`: each row of the block is four
+// neighbouring pixels of the hit buffer (fewer where the tile's right edge cuts the block).
+// Built, like the fragment stage, for AVX-512, AVX2 and baseline SSE2: a packet's fields are
+// 16-lane vectors.
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), gnu::noinline]]
+void store_packet(const RTCRayHit16& packet, int x0, int y0, const Tile& tile, HitBuffer& hits) {
+  PacketHits h;
+  packet_hits(packet, h);
+  const int columns = std::min(kPacketSide, tile.x1 - x0);
+  for (int row = 0; row < kPacketSide && y0 + row < tile.y1; ++row) {
+    const std::size_t at = hits.index(x0, y0 + row);
+    if (columns == kPacketSide) {
+      store_lanes(h, row * kPacketSide, kPacketSide, hits, at);  // 16 bytes a field
+    } else {
+      store_lanes(h, row * kPacketSide, columns, hits, at);  // cut by the tile's right edge
+    }
+  }
+}
+
 }  // namespace
 
 void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
@@ -55,20 +74,9 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   // Seed: For each pixel center P_ij (16 of them, a 4x4 block, at once: packets.h)
   // Seed: Intersect ray with each object. Select nearest intersection.
   // (Embree's BVH visits only the objects the ray can reach, and keeps the nearest hit in
-  // [tnear, tfar], shrinking tfar as it goes.) Each row of the block is four neighbouring
-  // pixels of the hit buffer (fewer where the tile's right edge cuts the block).
+  // [tnear, tfar], shrinking tfar as it goes.)
   const auto record = [&](int x0, int y0, const RTCRayHit16& packet, const int* /*valid*/) {
-    PacketHits h;
-    packet_hits(packet, h);
-    const int columns = std::min(kPacketSide, tile.x1 - x0);
-    for (int row = 0; row < kPacketSide && y0 + row < tile.y1; ++row) {
-      const std::size_t at = hits.index(x0, y0 + row);
-      if (columns == kPacketSide) {
-        store_lanes(h, row * kPacketSide, kPacketSide, hits, at);  // 16 bytes a field
-      } else {
-        store_lanes(h, row * kPacketSide, columns, hits, at);  // cut by the tile's right edge
-      }
-    }
+    store_packet(packet, x0, y0, tile, hits);
   };
   // Seed: Send ray from eye point (COP), C, through P_ij into scene.
   // The camera scales the direction so that t is the eye depth, and clips t to [near, far]
