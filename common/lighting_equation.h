@@ -186,9 +186,11 @@ inline LightTerms combine_terms(const MaterialTerms& m, const EyeLight& light,
   const float B = g.n_dot_vp > 0.0f ? 1.0f : 0.0f;
   const float scale = g.att * spot;
   LightTerms t;
-  t.ambient = scale * m.k_a * light.ambient;                               // k_a I_La,j
-  t.diffuse = scale * std::max(g.n_dot_vp, 0.0f) * m.k_d * light.diffuse;  // k_d I_Ld,j (N.L)_+
-  t.specular = scale * B * highlight * m.k_s * light.specular;  // B_j k_s I_Ls,j (N.H)_+^n_s
+  // Each colour product (a_m a_i, d_m d_i, s_m s_i) is the same at every point: grouped so,
+  // the batch works it out once per light, and each term is one more product per channel.
+  t.ambient = scale * (m.k_a * light.ambient);                               // k_a I_La,j
+  t.diffuse = (scale * std::max(g.n_dot_vp, 0.0f)) * (m.k_d * light.diffuse);  // k_d I_Ld,j (N.L)_+
+  t.specular = (scale * B * highlight) * (m.k_s * light.specular);  // B_j k_s I_Ls,j (N.H)_+^n_s
   t.attenuation = g.att;
   t.spot = spot;
   t.n_dot_vp = g.n_dot_vp;
