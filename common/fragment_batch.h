@@ -31,7 +31,6 @@ struct FragmentBatch {
   // Where each fragment goes and what visibility found there.
   alignas(64) std::uint32_t pixel[kBatchSize];  // where it goes (FramebufferTile::index)
   alignas(64) std::int32_t prim[kBatchSize];    // primID
-  alignas(64) float depth[kBatchSize];          // eye depth (the Z AOV)
   alignas(64) std::int32_t front[kBatchSize];   // 1: the triangle faces the eye (1 when unread)
 
   // The interpolated varyings (the seed's "^p"), component by component.

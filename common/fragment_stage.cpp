@@ -54,9 +54,6 @@ class BatchShader {
       : frame_(frame),
         aovs_(aovs),
         color_(out.color.data()),
-        z_(out.z.data()),
-        object_id_(out.object_id.data()),
-        prim_id_(out.prim_id.data()),
         normal_(out.normal.data()) {
     FragmentBatch& b = batch_;
     float* const rows[kVaryingFloats] = {
@@ -113,23 +110,18 @@ class BatchShader {
     batch_.normal_aov = aovs_;
   }
 
-  // The shader's outputs and what visibility found, fragment i to pixel first + i.
+  // The shader's outputs, fragment i to pixel first + i. (The other AOVs are the hits':
+  // framebuffer_tile.h.)
   [[gnu::always_inline]] void write_run(int n, std::uint32_t first) {
     // (restrict: the tile's arrays and the batch's never overlap, so the loops vectorize.)
     vec4* __restrict color = color_ + first;
     vec3* __restrict normal = normal_ + first;
-    float* __restrict z = z_ + first;
-    std::int32_t* __restrict object_id = object_id_ + first;
-    std::int32_t* __restrict prim_id = prim_id_ + first;
     const FragmentBatch& b = batch_;
     for (int i = 0; i < n; ++i) {
       color[i] = vec4(b.out_color[0][i], b.out_color[1][i], b.out_color[2][i], b.out_color[3][i]);
     }
     if (!aovs_) return;
     for (int i = 0; i < n; ++i) normal[i] = vec3(b.out_n[0][i], b.out_n[1][i], b.out_n[2][i]);
-    std::copy_n(b.depth, n, z);
-    std::fill_n(object_id, n, object_);
-    std::copy_n(b.prim, n, prim_id);
   }
 
   // The same, fragment i to pixel batch_.pixel[i].
@@ -140,9 +132,6 @@ class BatchShader {
       color_[p] = vec4(b.out_color[0][i], b.out_color[1][i], b.out_color[2][i], b.out_color[3][i]);
       if (!aovs_) continue;
       normal_[p] = vec3(b.out_n[0][i], b.out_n[1][i], b.out_n[2][i]);
-      z_[p] = b.depth[i];
-      object_id_[p] = object_;
-      prim_id_[p] = b.prim[i];
     }
   }
 
@@ -159,8 +148,7 @@ class BatchShader {
       const std::int32_t* prim = hits.prim.data() + h + std::size_t(j);
       const float* w1 = hits.b1.data() + h + std::size_t(j);
       const float* w2 = hits.b2.data() + h + std::size_t(j);
-      copy_hits(prim, hits.depth.data() + h + std::size_t(j), n, pixel + std::uint32_t(j),
-                b.pixel + i, b.prim + i, b.depth + i);
+      copy_hits(prim, n, pixel + std::uint32_t(j), b.pixel + i, b.prim + i);
       if (n == kBlock && one_triangle(prim)) {
         add_block_on(prim[0], i, w1, w2);
       } else {
@@ -224,18 +212,15 @@ class BatchShader {
     if (read_.color_back) f(b.color_back, offsetof(Varyings, color_back));
   }
 
-  // Where n fragments go and what visibility found there: pixels from `pixel` on, and the hits'
-  // primIDs and depths. (The pointers are parameters so that __restrict holds.)
-  [[gnu::always_inline]] static void copy_hits(const std::int32_t* __restrict prim,
-                                               const float* __restrict depth, int n,
+  // Where n fragments go and which triangles they are on: pixels from `pixel` on, and the
+  // hits' primIDs. (The pointers are parameters so that __restrict holds.)
+  [[gnu::always_inline]] static void copy_hits(const std::int32_t* __restrict prim, int n,
                                                std::uint32_t pixel,
                                                std::uint32_t* __restrict out_pixel,
-                                               std::int32_t* __restrict out_prim,
-                                               float* __restrict out_depth) {
+                                               std::int32_t* __restrict out_prim) {
     for (int j = 0; j < n; ++j) {
       out_pixel[j] = pixel + std::uint32_t(j);
       out_prim[j] = prim[j];
-      out_depth[j] = depth[j];
     }
   }
 
@@ -286,11 +271,8 @@ class BatchShader {
 
   const Frame& frame_;
   const bool aovs_;  // every AOV, or the colour only (Framebuffer::has_aovs)
-  // The tile's AOVs (indexed by FramebufferTile::index).
+  // The tile's shaded AOVs (indexed by FramebufferTile::index).
   vec4* color_;
-  float* z_;
-  std::int32_t* object_id_;
-  std::int32_t* prim_id_;
   vec3* normal_;
   // The batch and what it is of.
   FragmentBatch batch_;
@@ -306,19 +288,15 @@ class BatchShader {
   VaryingsRead read_;
 };
 
-// Seed: "Framebuffer[i, j] <- <background color>", and every AOV's empty value, for the
+// Seed: "Framebuffer[i, j] <- <background color>", and N's empty value, for the
 // tile's pixels [begin, end).
 void write_background(FramebufferTile& out, std::size_t begin, std::size_t end, vec4 background,
                       bool aovs) {
   std::fill(out.color.begin() + std::ptrdiff_t(begin), out.color.begin() + std::ptrdiff_t(end),
             background);
   if (!aovs) return;
-  for (std::size_t i = begin; i < end; ++i) {
-    out.z[i] = std::numeric_limits<float>::infinity();
-    out.object_id[i] = kBackground;
-    out.prim_id[i] = kBackground;
-    out.normal[i] = vec3(0.0f);
-  }
+  std::fill(out.normal.begin() + std::ptrdiff_t(begin), out.normal.begin() + std::ptrdiff_t(end),
+            vec3(0.0f));
 }
 
 }  // namespace
@@ -352,7 +330,7 @@ void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Fra
     }
   }
   shader.flush();
-  store_tile(out, fb);
+  store_tile(out, hits, fb);
 }
 
 Framebuffer shade_image(const Frame& frame, const HitBuffer& hits) {

@@ -30,13 +30,14 @@ void stream_copy(void* dst, const void* src, std::size_t bytes) {
 #endif
 }
 
-// Rows of w pixels of `from` (packed) to rows of the image-wide array `to`, from (x0, y0) on.
+// The rows of tile `t` from `from` (`pitch` elements from one row to the next) to their places
+// in the image-wide array `to` (`width` elements a row).
 template <class T>
-void store_rows(const T* from, const Tile& t, T* to, int width) {
+void store_rows(const T* from, std::size_t pitch, const Tile& t, T* to, int width) {
   const std::size_t w = std::size_t(t.width());
   for (int y = t.y0; y < t.y1; ++y) {
     stream_copy(to + std::size_t(y) * std::size_t(width) + std::size_t(t.x0),
-                from + std::size_t(y - t.y0) * w, w * sizeof(T));
+                from + std::size_t(y - t.y0) * pitch, w * sizeof(T));
   }
 }
 
@@ -53,29 +54,31 @@ void FramebufferTile::reset(const Tile& t) {
   const std::size_t n = std::size_t(t.width()) * std::size_t(t.height());
   if (color.size() >= n) return;
   color.resize(n);
-  z.resize(n);
-  object_id.resize(n);
-  prim_id.resize(n);
   normal.resize(n);
 }
 
-void store_tile(const FramebufferTile& t, Framebuffer& fb) {
-  store_rows(t.color.data(), t.tile, fb.color.data(), fb.width);
+void store_tile(const FramebufferTile& t, const HitBuffer& hits, Framebuffer& fb) {
+  const Tile& tile = t.tile;
+  const std::size_t w = std::size_t(tile.width());
+  store_rows(t.color.data(), w, tile, fb.color.data(), fb.width);
   if (!fb.has_aovs()) return fence_streaming_stores();
-  store_rows(t.z.data(), t.tile, fb.z.data(), fb.width);
-  store_rows(t.object_id.data(), t.tile, fb.object_id.data(), fb.width);
-  store_rows(t.prim_id.data(), t.tile, fb.prim_id.data(), fb.width);
-  store_rows(t.normal.data(), t.tile, fb.normal.data(), fb.width);
+  store_rows(t.normal.data(), w, tile, fb.normal.data(), fb.width);
+  // Z, objectID and primID: the hits' depth, object and prim.
+  const std::size_t first = hits.index(tile.x0, tile.y0), pitch = std::size_t(hits.width);
+  store_rows(hits.depth.data() + first, pitch, tile, fb.z.data(), fb.width);
+  store_rows(hits.object.data() + first, pitch, tile, fb.object_id.data(), fb.width);
+  store_rows(hits.prim.data() + first, pitch, tile, fb.prim_id.data(), fb.width);
   fence_streaming_stores();
 }
 
 void store_hits(const HitBuffer& from, HitBuffer& to) {
   const Tile t{from.x0, from.y0, from.x0 + from.width, from.y0 + from.height};
-  store_rows(from.depth.data(), t, to.depth.data(), to.width);
-  store_rows(from.object.data(), t, to.object.data(), to.width);
-  store_rows(from.prim.data(), t, to.prim.data(), to.width);
-  store_rows(from.b1.data(), t, to.b1.data(), to.width);
-  store_rows(from.b2.data(), t, to.b2.data(), to.width);
+  const std::size_t pitch = std::size_t(from.width);
+  store_rows(from.depth.data(), pitch, t, to.depth.data(), to.width);
+  store_rows(from.object.data(), pitch, t, to.object.data(), to.width);
+  store_rows(from.prim.data(), pitch, t, to.prim.data(), to.width);
+  store_rows(from.b1.data(), pitch, t, to.b1.data(), to.width);
+  store_rows(from.b2.data(), pitch, t, to.b2.data(), to.width);
   fence_streaming_stores();
 }
 

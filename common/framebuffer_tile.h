@@ -1,6 +1,11 @@
 // framebuffer_tile.h: one tile's AOVs, assembled in cache and then written to the framebuffer
 // in one go (and a tile's hits to the image's visibility buffer, the same way).
 //
+// Three of the AOVs are the visibility buffer itself: Z, objectID and primID are the hits'
+// depth, object and prim (a background hit's are +infinity, -1 and -1, the AOVs' clear
+// values). The fragment stage assembles the other two, colour and N, and store_tile streams
+// those from the tile and these three straight from the hits.
+//
 // The fragment stage writes its pixels in the order it shades them (one object's fragments at
 // a time), which is scattered across the tile's rows. Into the image-sized framebuffer that
 // would mean a cache miss per row per AOV, each first reading a line that is about to be
@@ -22,11 +27,9 @@ namespace rayster {
 
 struct FramebufferTile {
   Tile tile{0, 0, 0, 0};
-  // The AOVs of the tile's pixels, row by row (tile.width() per row), as in Framebuffer.
+  // The shaded AOVs of the tile's pixels, row by row (tile.width() per row), as in
+  // Framebuffer.
   std::vector<vec4> color;
-  std::vector<float> z;
-  std::vector<std::int32_t> object_id;
-  std::vector<std::int32_t> prim_id;
   std::vector<vec3> normal;
 
   // Makes room for `t` (keeping the capacity: no allocation once the largest tile is seen).
@@ -37,8 +40,10 @@ struct FramebufferTile {
   }
 };
 
-// Copies every AOV of `t` that `fb` holds (all, or the colour only) to its place in `fb`.
-void store_tile(const FramebufferTile& t, Framebuffer& fb);
+// Copies every AOV of the tile that `fb` holds (all, or the colour only) to its place in `fb`:
+// colour and N from `t`, Z, objectID and primID from `hits`, the tile's hits (its own buffer
+// or the image's).
+void store_tile(const FramebufferTile& t, const HitBuffer& hits, Framebuffer& fb);
 // Copies the hits of `from` (a tile's) to their place in `to` (the image's).
 void store_hits(const HitBuffer& from, HitBuffer& to);
 
