@@ -31,6 +31,21 @@ FragmentOut shade_hit(const Frame& frame, const Hit& hit) {
 
 namespace {
 
+// Whether the 16 values from p on all equal `id`: a vector compare, written with GCC's generic
+// vectors (a plain loop's reduction is left as 16 scalar compares when inlined into
+// shade_tile), which each version of shade_tile compiles its own way.
+[[gnu::always_inline]] inline bool all_equal_16(const std::int32_t* p, std::int32_t id) {
+  using v16si = std::int32_t __attribute__((vector_size(64)));
+  v16si v;
+  __builtin_memcpy(&v, p, sizeof v);
+  v16si differ = v ^ id;  // then its 16 lanes ORed together in four halvings
+  differ |= __builtin_shuffle(differ, v16si{8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6, 7});
+  differ |= __builtin_shuffle(differ, v16si{4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3});
+  differ |= __builtin_shuffle(differ, v16si{2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1});
+  differ |= __builtin_shuffle(differ, v16si{1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0});
+  return differ[0] == 0;
+}
+
 // The batch form of the same steps: fragments of one object are collected (fragment_inputs'
 // interpolation, keeping the varyings the program reads; blocks of kBlock neighbouring
 // fragments at a time), shaded together, then written out.
@@ -226,9 +241,8 @@ class BatchShader {
 
   // Whether the kBlock hits from prim on are all on one triangle (a few vector instructions).
   [[gnu::always_inline]] static bool one_triangle(const std::int32_t* __restrict prim) {
-    bool same = true;
-    for (int j = 1; j < kBlock; ++j) same &= prim[j] == prim[0];
-    return same;
+    static_assert(kBlock == 16, "all_equal_16");
+    return all_equal_16(prim, prim[0]);
   }
 
   // out[k][i + j] <- (1 - w1[j] - w2[j]) a[k] + w1[j] b[k] + w2[j] c[k] for the kBlock
@@ -288,6 +302,19 @@ class BatchShader {
   VaryingsRead read_;
 };
 
+// The end of the span of pixels from x on (of a row `width` long) that see object[x]: 16 pixels
+// at a time (a few vector instructions each) while all 16 do, then pixel by pixel.
+[[gnu::always_inline]] inline int span_end(const std::int32_t* __restrict object, int x,
+                                           int width) {
+  constexpr int kStep = 16;
+  const std::int32_t id = object[x];
+  int end = x + 1;
+  for (; end + kStep <= width && all_equal_16(object + end, id); end += kStep) {
+  }
+  while (end < width && object[end] == id) ++end;
+  return end;
+}
+
 // Seed: "Framebuffer[i, j] <- <background color>", and N's empty value, for the
 // tile's pixels [begin, end).
 void write_background(FramebufferTile& out, std::size_t begin, std::size_t end, vec4 background,
@@ -319,8 +346,7 @@ void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Fra
     const std::size_t row_start = out.index(tile.x0, y);
     // The row as spans of pixels that see the same object (or the background).
     for (int x = 0; x < width;) {
-      int end = x + 1;
-      while (end < width && object[end] == object[x]) ++end;
+      const int end = span_end(object, x, width);
       if (object[x] != kBackground) {
         shader.add_span(hits, row + std::size_t(x), end - x, std::uint32_t(row_start + x));
       } else {
