@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 
 #include "common/fragment_batch.h"
@@ -322,8 +323,9 @@ void write_background(FramebufferTile& out, std::size_t begin, std::size_t end, 
   std::fill(out.color.begin() + std::ptrdiff_t(begin), out.color.begin() + std::ptrdiff_t(end),
             background);
   if (!aovs) return;
-  std::fill(out.normal.begin() + std::ptrdiff_t(begin), out.normal.begin() + std::ptrdiff_t(end),
-            vec3(0.0f));
+  // N = (0, 0, 0): all bits zero (a memset; std::fill of a vec3 is left a store at a time).
+  static_assert(sizeof(vec3) == 3 * sizeof(float), "vec3 is three floats");
+  std::memset(out.normal.data() + begin, 0, (end - begin) * sizeof(vec3));
 }
 
 }  // namespace
