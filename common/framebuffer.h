@@ -6,8 +6,6 @@
 //   N.x N.y N.z       shading normal in eye space; background (0, 0, 0)
 #pragma once
 
-#include <tbb/cache_aligned_allocator.h>
-
 #include <cstdint>
 #include <vector>
 
@@ -15,10 +13,29 @@
 
 namespace rayster {
 
-// An AOV's pixels, row by row. Cache-line aligned, so that a tile's rows of 16 pixels are
-// whole cache lines (store_tile in framebuffer_tile.h writes them without reading them first).
+// Memory for an AOV's pixels: cache-line aligned, so that a tile's rows of 16 pixels are whole
+// cache lines (store_tile in framebuffer_tile.h writes them without reading them first); and
+// an array of megabytes in 2 MB pages (Linux's transparent huge pages, asked for with madvise),
+// so that a tile's stores, a row of every AOV in a different 4 KB page each, do not miss the
+// TLB at every row.
+void* allocate_aov(std::size_t bytes);
+void free_aov(void* p);
+
 template <class T>
-using AovArray = std::vector<T, tbb::cache_aligned_allocator<T>>;
+struct AovAllocator {
+  using value_type = T;
+  AovAllocator() = default;
+  template <class U>
+  AovAllocator(const AovAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocate_aov(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t) { free_aov(p); }
+  template <class U>
+  bool operator==(const AovAllocator<U>&) const { return true; }
+};
+
+// An AOV's pixels, row by row.
+template <class T>
+using AovArray = std::vector<T, AovAllocator<T>>;
 
 struct Framebuffer {
   int width = 0, height = 0;

@@ -5,8 +5,10 @@
 // (Frame::update). None of that may change a pixel. Sizes that are not multiples of the tiles
 // (or of 4 pixels, so that rows start at every alignment) are included.
 #include <catch2/catch.hpp>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -196,4 +198,20 @@ TEST_CASE("Frame::update reruns the vertex stage into the last frame's arrays", 
   }
   // And it renders the same image as the fresh frame.
   CHECK(same_bytes(raster::render(frame).color, raster::render(fresh).color));
+}
+
+TEST_CASE("AOV arrays are cache-line aligned, and those of megabytes start on a 2 MB page",
+          "[fragment_stage]") {
+  const auto address = [](const void* p) { return reinterpret_cast<std::uintptr_t>(p); };
+  const Framebuffer small(37, 23, vec3(0.0f));
+  for (const void* p : {static_cast<const void*>(small.color.data()),
+                        static_cast<const void*>(small.z.data()),
+                        static_cast<const void*>(small.normal.data())}) {
+    CHECK(address(p) % 64 == 0);
+  }
+  const Framebuffer large(1280, 720, vec3(0.0f));  // colour 14.7 MB, Z 3.7 MB
+  CHECK(address(large.color.data()) % (2u << 20) == 0);
+  CHECK(address(large.z.data()) % (2u << 20) == 0);
+  CHECK(large.color[large.index(1279, 719)] == vec4(0.0f));  // cleared to the end
+  CHECK(large.z[large.pixel_count() - 1] == std::numeric_limits<float>::infinity());
 }
