@@ -181,9 +181,9 @@ class BatchShader {
     const std::int32_t front = !read_.facing || facing_[std::size_t(prim)].front_facing ? 1 : 0;
     std::fill_n(b.front + i, kBlock, front);
     const std::int32_t* t = triangle_vertices_ + 3 * prim;
-    const float* v0 = varying_floats_ + kVaryingFloats * t[0];  // the three vertices' varyings
-    const float* v1 = varying_floats_ + kVaryingFloats * t[1];
-    const float* v2 = varying_floats_ + kVaryingFloats * t[2];
+    const float* v0 = varying_floats_ + kVaryingFloats * std::ptrdiff_t(t[0]);  // their varyings
+    const float* v1 = varying_floats_ + kVaryingFloats * std::ptrdiff_t(t[1]);
+    const float* v2 = varying_floats_ + kVaryingFloats * std::ptrdiff_t(t[2]);
     // fragment_inputs' interpolation, for the varyings the program reads.
     for_each_read([&](auto& arrays, std::size_t offset) {
       const std::size_t o = offset / sizeof(float);

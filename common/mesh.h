@@ -11,8 +11,10 @@
 
 namespace rayster {
 
-// Vertices one mesh may have: the fragment stage indexes a vertex's varyings (16 floats) with
-// 32-bit offsets, as vector gathers do (fragment_stage.cpp).
+// Vertices one mesh may have (an OBJ file with more is refused): vertex indices are 32-bit, and
+// each vertex costs about 150 bytes through the pipeline (positions, normals and texture
+// coordinates, then clip position, world position and 16 floats of varyings each frame), so
+// 2^27 of them already take some 20 GB.
 inline constexpr std::size_t kMaxVertices = std::size_t(1) << 27;
 
 struct Mesh {
