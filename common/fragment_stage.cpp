@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
-#include <limits>
 
 #include "common/fragment_batch.h"
 #include "common/framebuffer_tile.h"

@@ -117,8 +117,8 @@ inline LightKind kind_of(const EyeLight& light) {
   return {light.position.w == 0.0f, light.spot};
 }
 
-// One light's share is worked out in three steps, which the batch path runs as three loops (so
-// that the powers, libmvec calls, run in a loop of their own, with few values live across them):
+// One light's share is worked out in three steps, which the batch path runs as loops of their
+// own (so that the powers, squaring steps or libmvec calls, run with few values live):
 //   light_geometry   where the light is from the point: att, n.VP, n.h, the spot's cosine
 //   pow_0_0_is_1     the two powers: max(c, 0)^e_j (spot_factor: in the cone or not) and
 //                    max(n.h, 0)^s_m
