@@ -3,7 +3,8 @@
 # out, a tuning flag lost), and the render is then still right, only slower; this test reads the
 # compiled objects and fails when one of them has lost its vector code:
 #
-#   lighting_batch.cpp   calls libmvec's 16-lane exp2f and log2f (the powers of the lighting)
+#   lighting_batch.cpp   calls libmvec's 16-lane exp2f and log2f (the lighting's powers with a
+#                        fractional exponent; whole ones are products)
 #   fragment_stage.cpp   blends a whole vertex half (8 floats) at a time and transposes blocks
 #                        of them with 8-lane shuffles (a block of fragments on many
 #                        triangles), and blends 16 fragments at a time (a block on one)

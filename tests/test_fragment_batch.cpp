@@ -5,8 +5,11 @@
 // scalar vertex shader, on scenes with every kind of light, two-sided lighting, a local viewer
 // and a texture, in every shading mode.
 //
-// The two may differ only by the vector powf's rounding (libmvec against glibc's scalar powf,
-// each within a couple of ulp), far below 1e-5 on colours in [0, 1].
+// The two may differ only in rounding: fused multiply-adds in the batch's lighting, and for a
+// fractional exponent libmvec's vector exp2f and log2f against glibc's scalar ones (each within
+// a couple of ulp), far below 1e-5 on colours in [0, 1]. Whole exponents (every scene's) are
+// worked out by squaring; each scene is also run with its exponents made fractional, so that
+// the other way to a power is checked as well.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <iterator>
@@ -15,6 +18,7 @@
 #include "common/fragment_stage.h"
 #include "common/frame.h"
 #include "common/gouraud.h"
+#include "common/lighting_equation.h"
 #include "common/scene_loader.h"
 #include "common/transpose.h"
 #include "raycast/embree_scene.h"
@@ -46,10 +50,18 @@ TEST_CASE("batched shading matches shade_hit at every pixel", "[fragment_stage]"
   const std::string name = GENERATE(std::string("lights.json"), std::string("checker_plane.json"),
                                     std::string("default.json"));
   const ShadingMode mode = GENERATE(ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong);
-  INFO(name << " " << to_string(mode));
+  const bool fractional = GENERATE(false, true);
+  INFO(name << " " << to_string(mode) << (fractional ? ", fractional exponents" : ""));
   RenderOptions options;
   options.shading = mode;
-  const Scene scene = scene_file(name);
+  Scene scene = scene_file(name);
+  if (fractional) {  // shininess and spot exponents half a step off the whole numbers
+    for (Material& m : scene.materials) {
+      m.shininess += 0.5f;
+      REQUIRE(lighting::whole_exponent(m.shininess) == 0);
+    }
+    for (Light& l : scene.lights) l.spot_exponent += 0.5f;
+  }
   const Frame frame = make_frame(scene, options);  // keeps a pointer to the scene
   raycast::RaycastOptions ropt;
   ropt.progress = false;
