@@ -16,7 +16,7 @@ preset="${RAYSTER_PRESET:-release}"
 
 packages=(
   cmake ninja-build g++ binutils pkg-config
-  libembree-dev libtbb-dev libglm-dev libopenimageio-dev catch2
+  libembree-dev libtbb-dev libglm-dev libopenimageio-dev openimageio-tools catch2
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libfmt-dev
   fonts-dejavu-core
   libosmesa6-dev
