@@ -21,8 +21,8 @@
 #include <memory>
 #include <vector>
 
-#include "app/commands.h"
 #include "app/bench_scenes.h"
+#include "app/commands.h"
 #include "app/render_cli.h"
 #include "common/scene_loader.h"
 #include "compare/compare.h"
@@ -62,8 +62,9 @@ Timing measure(int repeat, const std::function<void()>& f) {
     const double c0 = cpu_ms();
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    runs.emplace_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
-                      cpu_ms() - c0);
+    runs.emplace_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
+        cpu_ms() - c0);
   }
   std::sort(runs.begin(), runs.end());
   return {runs.front().first, runs[runs.size() / 2].first, runs.front().second};
@@ -88,13 +89,12 @@ void run_bench_compare(const BenchCompareArgs& args) {
 
   compare::Classification classes;
   compare::ColorDifference color;
-  const Timing classify = measure(n, [&] {
-    classes = compare::classify(pair.raycast, pair.raster, &geometry, tol, t);
-  });
-  const Timing classify_plain = measure(n, [&] {
-    (void)compare::classify(pair.raycast, pair.raster, nullptr, tol, t);
-  });
-  const Timing stats = measure(n, [&] { color = compare::color_difference(pair.raycast, pair.raster, classes, tol, t); });
+  const Timing classify = measure(
+      n, [&] { classes = compare::classify(pair.raycast, pair.raster, &geometry, tol, t); });
+  const Timing classify_plain =
+      measure(n, [&] { (void)compare::classify(pair.raycast, pair.raster, nullptr, tol, t); });
+  const Timing stats = measure(
+      n, [&] { color = compare::color_difference(pair.raycast, pair.raster, classes, tol, t); });
   const Timing core = measure(n, [&] {
     compare::Classification c = compare::classify(pair.raycast, pair.raster, &geometry, tol, t);
     (void)compare::color_difference(pair.raycast, pair.raster, c, tol, t);
@@ -111,30 +111,37 @@ void run_bench_compare(const BenchCompareArgs& args) {
   const compare::TermDifference td = compare::term_differences(
       *pair.raycast_frame, pair.raycast_hits, *pair.raster_frame, pair.raster_hits, classes, t);
   const int f = compare::font_size_for(size.y);
-  const OIIO::ImageBuf ra = compare::render_image(pair.raycast), rb = compare::render_image(pair.raster);
-  const Timing map_renders = measure(slow, [&] { (void)compare::side_by_side({ra, rb}, {"a", "b"}, f); });
+  const OIIO::ImageBuf ra = compare::render_image(pair.raycast),
+                       rb = compare::render_image(pair.raster);
+  const Timing map_renders = measure(slow, [&] {
+    (void)compare::side_by_side({ra, rb}, {"a", "b"}, f);
+  });
   const Timing map_classes = measure(slow, [&] {
     (void)compare::with_class_legend(compare::class_layer(pair.raycast, classes), classes, f);
   });
-  const Timing map_depth = measure(slow, [&] { (void)compare::depth_difference_map(classes, tol, f); });
+  const Timing map_depth =
+      measure(slow, [&] { (void)compare::depth_difference_map(classes, tol, f); });
   const Timing map_color = measure(slow, [&] {
     (void)compare::color_difference_map(color, classes, compare::HeatScale{}, tol, f);
   });
-  const Timing map_terms = measure(slow, [&] { (void)compare::terms_grid(td, classes, compare::HeatScale{}, tol, f); });
+  const Timing map_terms =
+      measure(slow, [&] { (void)compare::terms_grid(td, classes, compare::HeatScale{}, tol, f); });
 
-  fmt::print("rayster bench compare: {} at {}x{}, {} shading, {} runs (slow parts {}), threads {}\n",
-             !args.generated.empty()   ? args.generated
-             : args.scene_path.empty() ? "built-in default scene"
-                                       : args.scene_path,
-             size.x, size.y,
-             args.shading, n, slow, t == 0 ? std::string("all cores") : std::to_string(t));
+  fmt::print(
+      "rayster bench compare: {} at {}x{}, {} shading, {} runs (slow parts {}), threads {}\n",
+      !args.generated.empty()   ? args.generated
+      : args.scene_path.empty() ? "built-in default scene"
+                                : args.scene_path,
+      size.x, size.y, args.shading, n, slow, t == 0 ? std::string("all cores") : std::to_string(t));
   fmt::print("  (renders: ray caster {:.1f} ms, rasterizer {:.1f} ms, not counted)\n",
              pair.raycast_seconds * 1e3, pair.raster_seconds * 1e3);
-  fmt::print("  classes: {} agree, {} edge tie, {} crossing tie, {} silhouette tie, {} shading tie, {} mismatch\n",
-             classes.count(compare::PixelClass::Agree), classes.count(compare::PixelClass::EdgeTie),
-             classes.count(compare::PixelClass::CrossingTie),
-             classes.count(compare::PixelClass::SilhouetteTie), classes.count(compare::PixelClass::ShadingTie),
-             classes.count(compare::PixelClass::Mismatch));
+  fmt::print(
+      "  classes: {} agree, {} edge tie, {} crossing tie, {} silhouette tie, {} shading tie, {} "
+      "mismatch\n",
+      classes.count(compare::PixelClass::Agree), classes.count(compare::PixelClass::EdgeTie),
+      classes.count(compare::PixelClass::CrossingTie),
+      classes.count(compare::PixelClass::SilhouetteTie),
+      classes.count(compare::PixelClass::ShadingTie), classes.count(compare::PixelClass::Mismatch));
   fmt::print("  {:<38} {:>9} {:>10} {:>12}\n", "part", "best ms", "median ms", "cpu ms (best)");
   auto row = [](const char* what, const Timing& tm) {
     fmt::print("  {:<38} {:>9.2f} {:>10.2f} {:>12.2f}\n", what, tm.best, tm.median, tm.cpu);
@@ -150,7 +157,8 @@ void run_bench_compare(const BenchCompareArgs& args) {
   row("map: depth difference", map_depth);
   row("map: colour difference", map_color);
   row("map: per-term grid", map_terms);
-  fmt::print("  budget: core under 50 ms at 1280x720: {}\n", core.median < 50.0 ? "met" : "NOT MET");
+  fmt::print("  budget: core under 50 ms at 1280x720: {}\n",
+             core.median < 50.0 ? "met" : "NOT MET");
 }
 
 }  // namespace
@@ -158,16 +166,21 @@ void run_bench_compare(const BenchCompareArgs& args) {
 void add_bench_compare_command(CLI::App& bench) {
   auto args = std::make_shared<BenchCompareArgs>();
   CLI::App* cmd = bench.add_subcommand(
-      "compare", "Time comparing two AOV sets (classes, colour statistics, maps), renders excluded");
+      "compare",
+      "Time comparing two AOV sets (classes, colour statistics, maps), renders excluded");
   cmd->add_option("scene", args->scene_path, "Scene file; default: the built-in scene");
   cmd->add_option("--generated", args->generated,
-                  "A generated benchmark scene instead (default, mesh-1k, mesh-100k, mesh-1m, fill-1, fill-8, tiny-1m)");
+                  "A generated benchmark scene instead (default, mesh-1k, mesh-100k, mesh-1m, "
+                  "fill-1, fill-8, tiny-1m)");
   cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
   cmd->add_option("--shading", args->shading, "flat, gouraud or phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
       ->capture_default_str();
-  cmd->add_option("--repeat", args->repeat, "Timed runs of each part")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--repeat", args->repeat, "Timed runs of each part")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args] { run_bench_compare(*args); });
 }
 

@@ -11,10 +11,10 @@
 // only way to give llvmpipe another LP_NUM_THREADS, and how it gets GLIBC_TUNABLES);
 // --in-process measures once, here, with the environment as it is (what the child runs).
 #include <fmt/core.h>
-#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -75,11 +75,12 @@ void run_in_process(const BenchGlArgs& args) {
   if (args.json)
     fmt::print("{}\n", doc.dump(2));
   else
-    fmt::print("{} ({}), {} triangles, LP_NUM_THREADS={}, GLIBC_TUNABLES={}: frame {:.2f} ms "
-               "median, {:.2f} min\n",
-               args.scene, renderer.info().renderer, scene.triangle_count(),
-               threads.empty() ? "(default)" : threads, env_or("GLIBC_TUNABLES", "(none)"),
-               s.median * 1e3, s.min * 1e3);
+    fmt::print(
+        "{} ({}), {} triangles, LP_NUM_THREADS={}, GLIBC_TUNABLES={}: frame {:.2f} ms "
+        "median, {:.2f} min\n",
+        args.scene, renderer.info().renderer, scene.triangle_count(),
+        threads.empty() ? "(default)" : threads, env_or("GLIBC_TUNABLES", "(none)"), s.median * 1e3,
+        s.min * 1e3);
 }
 
 void run_bench_gl(const BenchGlArgs& args) {
@@ -90,7 +91,8 @@ void run_bench_gl(const BenchGlArgs& args) {
   if (args.in_process) return run_in_process(args);
   nlohmann::json rows = nlohmann::json::array();
   for (int threads : {1, 2}) {
-    const LlvmpipeResult r = measure_llvmpipe(args.scene, threads, args.repeats, args.shading, !args.plain_malloc);
+    const LlvmpipeResult r =
+        measure_llvmpipe(args.scene, threads, args.repeats, args.shading, !args.plain_malloc);
     if (!args.json)
       fmt::print("{} ({} triangles), {}, LP_NUM_THREADS={}: frame {:.2f} ms median, {:.2f} min{}\n",
                  args.scene, scene.triangle_count(), r.renderer, r.threads, r.frame_ms.median,
@@ -101,8 +103,10 @@ void run_bench_gl(const BenchGlArgs& args) {
                     {"gl_renderer", r.renderer}});
   }
   if (args.json)
-    fmt::print("{}\n", nlohmann::json{{"benchmark", "gl"}, {"scene", args.scene},
-                                      {"shading", args.shading}, {"results", rows}}
+    fmt::print("{}\n", nlohmann::json{{"benchmark", "gl"},
+                                      {"scene", args.scene},
+                                      {"shading", args.shading},
+                                      {"results", rows}}
                            .dump(2));
 }
 
@@ -111,8 +115,9 @@ void run_bench_gl(const BenchGlArgs& args) {
 void add_bench_gl_command(CLI::App& bench) {
   auto args = std::make_shared<BenchGlArgs>();
   CLI::App* cmd = bench.add_subcommand(
-      "gl", "Mesa's llvmpipe (OSMesa) frame time at 1280x720 for LP_NUM_THREADS 1 and 2, each in "
-            "a child process with GLIBC_TUNABLES set (docs/performance.md)");
+      "gl",
+      "Mesa's llvmpipe (OSMesa) frame time at 1280x720 for LP_NUM_THREADS 1 and 2, each in "
+      "a child process with GLIBC_TUNABLES set (docs/performance.md)");
   cmd->add_option("SCENE", args->scene, "A benchmark scene (app/bench_scenes.h) or a scene file")
       ->capture_default_str();
   cmd->add_option("--repeats", args->repeats, "Frames per measurement")->capture_default_str();

@@ -25,7 +25,6 @@
 // (no mmap for big blocks, no trimming), as for the llvmpipe reference figures.
 #include <fmt/core.h>
 #include <malloc.h>
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -33,6 +32,7 @@
 #include <climits>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,7 +71,7 @@ struct Result {
   std::size_t triangles = 0;
   int threads = 0;
   Stats frame, vertex, raster, raster_aovs, visibility;
-  double mtris_per_s = 0.0;  // triangles / median frame time
+  double mtris_per_s = 0.0;                // triangles / median frame time
   std::optional<LlvmpipeResult> llvmpipe;  // same scene, same thread count (LP_NUM_THREADS)
   // Our frame time over llvmpipe's, of the medians and of the minima (the machines are noisy:
   // the minima are the steadier of the two).
@@ -81,7 +81,8 @@ struct Result {
 
 void bench_scene_threads(const std::string& name, const Scene& scene, const RenderOptions& base,
                          int threads, int repeats, std::vector<Result>& out) {
-  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                  std::size_t(threads));
   RenderOptions options = base;
   options.threads = threads;
   // What `rayster raster -o OUT.png` runs: no visibility buffer kept, the colour only.
@@ -145,17 +146,18 @@ void run_bench(const BenchArgs& args) {
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
 
   if (!args.json)
-    fmt::print("rayster bench raster: {}x{}, {} shading, median and min of {} frames after a "
-               "warm-up; buffers reused, malloc keeps freed memory\n\n"
-               "{}"
-               "{:<10} {:>9} {:>7} {:>17} {:>9} {:>9} {:>9} {:>11} {:>8} {:>17} {:>14}\n",
-               scenes.front().image.width, scenes.front().image.height, args.shading, args.repeats,
-               with_gl ? fmt::format("llvmpipe: fixed-function gouraud, one child process per "
-                                     "LP_NUM_THREADS, GLIBC_TUNABLES={}\n",
-                                     kGlibcTunables)
-                       : std::string(have_gl() ? "" : "llvmpipe: not measured (built without OpenGL)\n"),
-               "scene", "triangles", "threads", "frame ms med/min", "vertex", "raster",
-               "all AOVs", "visibility", "Mtris/s", "llvmpipe med/min", "ratio med/min");
+    fmt::print(
+        "rayster bench raster: {}x{}, {} shading, median and min of {} frames after a "
+        "warm-up; buffers reused, malloc keeps freed memory\n\n"
+        "{}"
+        "{:<10} {:>9} {:>7} {:>17} {:>9} {:>9} {:>9} {:>11} {:>8} {:>17} {:>14}\n",
+        scenes.front().image.width, scenes.front().image.height, args.shading, args.repeats,
+        with_gl ? fmt::format("llvmpipe: fixed-function gouraud, one child process per "
+                              "LP_NUM_THREADS, GLIBC_TUNABLES={}\n",
+                              kGlibcTunables)
+                : std::string(have_gl() ? "" : "llvmpipe: not measured (built without OpenGL)\n"),
+        "scene", "triangles", "threads", "frame ms med/min", "vertex", "raster", "all AOVs",
+        "visibility", "Mtris/s", "llvmpipe med/min", "ratio med/min");
   std::vector<Result> results;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     for (int threads : {1, 2}) {
@@ -163,16 +165,16 @@ void run_bench(const BenchArgs& args) {
       Result& r = results.back();
       if (with_gl) r.llvmpipe = measure_llvmpipe(names[i], threads, args.repeats, "gouraud");
       const std::string gl_cols =
-          r.llvmpipe ? fmt::format(" {:>8.2f} /{:>7.2f} {:>6.2f} /{:>5.2f}",
-                                   r.llvmpipe->frame_ms.median, r.llvmpipe->frame_ms.min,
-                                   r.ratio(), r.ratio_min())
-                     : std::string();
+          r.llvmpipe
+              ? fmt::format(" {:>8.2f} /{:>7.2f} {:>6.2f} /{:>5.2f}", r.llvmpipe->frame_ms.median,
+                            r.llvmpipe->frame_ms.min, r.ratio(), r.ratio_min())
+              : std::string();
       if (!args.json)
-        fmt::print("{:<10} {:>9} {:>7} {:>8.2f} /{:>7.2f} {:>9.2f} {:>9.2f} {:>9.2f} {:>11.2f} "
-                   "{:>8.1f}{}\n",
-                   r.scene, r.triangles, r.threads, r.frame.median, r.frame.min, r.vertex.median,
-                   r.raster.median, r.raster_aovs.median, r.visibility.median, r.mtris_per_s,
-                   gl_cols);
+        fmt::print(
+            "{:<10} {:>9} {:>7} {:>8.2f} /{:>7.2f} {:>9.2f} {:>9.2f} {:>9.2f} {:>11.2f} "
+            "{:>8.1f}{}\n",
+            r.scene, r.triangles, r.threads, r.frame.median, r.frame.min, r.vertex.median,
+            r.raster.median, r.raster_aovs.median, r.visibility.median, r.mtris_per_s, gl_cols);
     }
   }
   if (args.json) {
@@ -181,8 +183,10 @@ void run_bench(const BenchArgs& args) {
     for (const Result& r : results) {
       nlohmann::json gl = nullptr;
       if (r.llvmpipe)
-        gl = {{"frame_ms", st(r.llvmpipe->frame_ms)}, {"lp_num_threads", r.llvmpipe->threads},
-              {"ratio", r.ratio()}, {"ratio_min", r.ratio_min()}};
+        gl = {{"frame_ms", st(r.llvmpipe->frame_ms)},
+              {"lp_num_threads", r.llvmpipe->threads},
+              {"ratio", r.ratio()},
+              {"ratio_min", r.ratio_min()}};
       rows.push_back({{"scene", r.scene},
                       {"triangles", r.triangles},
                       {"threads", r.threads},
@@ -194,19 +198,20 @@ void run_bench(const BenchArgs& args) {
                       {"mtris_per_s", r.mtris_per_s},
                       {"llvmpipe", gl}});
     }
-    const nlohmann::json doc = {{"benchmark", "raster"},
-                                {"width", scenes.front().image.width},
-                                {"height", scenes.front().image.height},
-                                {"shading", args.shading},
-                                {"repeats", args.repeats},
-                                {"llvmpipe",
-                                 with_gl ? nlohmann::json{{"shading", "gouraud (fixed-function)"},
-                                                          {"glibc_tunables", kGlibcTunables},
-                                                          {"renderer", results.front().llvmpipe->renderer},
-                                                          {"how", "one child process per LP_NUM_THREADS "
-                                                                  "(rayster bench gl --in-process)"}}
-                                         : nlohmann::json(nullptr)},
-                                {"results", rows}};
+    const nlohmann::json doc = {
+        {"benchmark", "raster"},
+        {"width", scenes.front().image.width},
+        {"height", scenes.front().image.height},
+        {"shading", args.shading},
+        {"repeats", args.repeats},
+        {"llvmpipe", with_gl ? nlohmann::json{{"shading", "gouraud (fixed-function)"},
+                                              {"glibc_tunables", kGlibcTunables},
+                                              {"renderer", results.front().llvmpipe->renderer},
+                                              {"how",
+                                               "one child process per LP_NUM_THREADS "
+                                               "(rayster bench gl --in-process)"}}
+                             : nlohmann::json(nullptr)},
+        {"results", rows}};
     fmt::print("{}\n", doc.dump(2));
   }
 }

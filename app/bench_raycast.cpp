@@ -169,12 +169,8 @@ nlohmann::json to_json(const SceneResult& s) {
          {"ratio",
           {{"min", r.bare.min / r.render.min}, {"median", r.bare.median / r.render.median}}}});
   }
-  return {{"scene", s.name},
-          {"triangles", s.triangles},
-          {"width", s.width},
-          {"height", s.height},
-          {"rays", s.width * s.height},
-          {"results", results}};
+  return {{"scene", s.name},    {"triangles", s.triangles},   {"width", s.width},
+          {"height", s.height}, {"rays", s.width * s.height}, {"results", results}};
 }
 
 void run_bench(const BenchArgs& args) {

@@ -149,13 +149,16 @@ nlohmann::json compare_with_gl(const CompareArgs& args, const compare::CompareIn
 
 void run_scene_mode(const CompareArgs& args) {
   if (!args.scene.empty())
-    throw InputError("", "--scene", "is for file mode (A.exr B.exr); in scene mode give the scene as the argument");
+    throw InputError(
+        "", "--scene",
+        "is for file mode (A.exr B.exr); in scene mode give the scene as the argument");
   RenderOptions base;
   base.shading = parse_shading(args.shading.empty() ? "phong" : args.shading);
   base.interp = parse_interp(args.interp);
   base.cull = parse_cull(args.cull);
   base.threads = args.threads;
-  const compare::Mutation* mutation = args.mutate.empty() ? nullptr : &compare::find_mutation(args.mutate);
+  const compare::Mutation* mutation =
+      args.mutate.empty() ? nullptr : &compare::find_mutation(args.mutate);
   std::optional<ivec2> size;
   if (!args.size.empty()) size = parse_size(args.size, "--size");
   if (args.out.empty()) throw InputError("", "--out", "an output folder is required (--out DIR)");
@@ -167,8 +170,9 @@ void run_scene_mode(const CompareArgs& args) {
     scene_path = (fs::path(RAYSTER_SOURCE_DIR) / mutation->scene).string();
     std::error_code ec;
     if (!fs::exists(scene_path, ec))
-      throw InputError(scene_path, "--mutate",
-                       fmt::format("the scene of mutation {} is not here; give a SCENE", mutation->name));
+      throw InputError(
+          scene_path, "--mutate",
+          fmt::format("the scene of mutation {} is not here; give a SCENE", mutation->name));
   }
   Scene scene = scene_path.empty() ? default_scene() : load_scene(scene_path);
   if (size) {
@@ -178,7 +182,8 @@ void run_scene_mode(const CompareArgs& args) {
   // --with-gl: the third render first, so that a build without OpenGL, or a scene GL cannot
   // draw (too many lights), fails before anything is written.
   if (args.with_gl && mutation)
-    throw InputError("", "--with-gl", "does not go with --mutate (a mutation changes one of our renderers)");
+    throw InputError("", "--with-gl",
+                     "does not go with --mutate (a mutation changes one of our renderers)");
   std::unique_ptr<Frame> gl_frame;
   std::optional<GlRender> gl;
   if (args.with_gl) {
@@ -207,14 +212,18 @@ void run_scene_mode(const CompareArgs& args) {
   in.color_scale = args.color_scale;
   in.threads = args.threads;
   const std::string raycast_extra = cull + " --robust";  // as render_both runs it
-  in.a = {"ray caster", render_command("raycast", scene_path, shading, w, h, raycast_extra), &pair.raycast,
-          pair.raycast_frame.get(), &pair.raycast_hits,
-          render_command("raycast", scene_path, shading, w, h, raycast_extra)};
-  in.b = {"rasterizer", render_command("raster", scene_path, shading, w, h, raster_extra), &pair.raster,
-          pair.raster_frame.get(), &pair.raster_hits,
-          render_command("raster", scene_path, shading, w, h, raster_extra)};
-  if (mutation) in.a.source += mutation->renderer == "raycast" ? fmt::format("  [mutation {}]", mutation->name) : "";
-  if (mutation) in.b.source += mutation->renderer == "raster" ? fmt::format("  [mutation {}]", mutation->name) : "";
+  in.a = {"ray caster",       render_command("raycast", scene_path, shading, w, h, raycast_extra),
+          &pair.raycast,      pair.raycast_frame.get(),
+          &pair.raycast_hits, render_command("raycast", scene_path, shading, w, h, raycast_extra)};
+  in.b = {"rasterizer",      render_command("raster", scene_path, shading, w, h, raster_extra),
+          &pair.raster,      pair.raster_frame.get(),
+          &pair.raster_hits, render_command("raster", scene_path, shading, w, h, raster_extra)};
+  if (mutation)
+    in.a.source +=
+        mutation->renderer == "raycast" ? fmt::format("  [mutation {}]", mutation->name) : "";
+  if (mutation)
+    in.b.source +=
+        mutation->renderer == "raster" ? fmt::format("  [mutation {}]", mutation->name) : "";
   in.geometry = pair.raycast_frame.get();
   if (!gl) return finish(args, in);
 
@@ -224,33 +233,43 @@ void run_scene_mode(const CompareArgs& args) {
   const std::string report = compare::write_report(in, r, args.out);
   if (!args.quiet) fmt::print("{}", compare::summary_text(in, r, report));
   // "OpenGL (llvmpipe)": the implementation's name without its details (the report has them).
-  const compare::AovSet gl_side{fmt::format("OpenGL ({})", gl->renderer.substr(0, gl->renderer.find(" ("))),
-                                render_command("gl", scene_path, shading, w, h, cull) +
-                                    fmt::format("  [{}; {}]", gl->renderer, gl->version),
-                                &gl->fb,
-                                nullptr, nullptr, ""};
-  const bool flat_differs = base.shading == ShadingMode::Flat && compare::flat_lighting_differs(scene);
+  const compare::AovSet gl_side{
+      fmt::format("OpenGL ({})", gl->renderer.substr(0, gl->renderer.find(" ("))),
+      render_command("gl", scene_path, shading, w, h, cull) +
+          fmt::format("  [{}; {}]", gl->renderer, gl->version),
+      &gl->fb,
+      nullptr,
+      nullptr,
+      ""};
+  const bool flat_differs =
+      base.shading == ShadingMode::Flat && compare::flat_lighting_differs(scene);
   nlohmann::json rows = nlohmann::json::array();
-  rows.push_back({{"pair", "raycast-raster"}, {"a", in.a.label}, {"b", in.b.label}, {"agree", r.agree},
+  rows.push_back({{"pair", "raycast-raster"},
+                  {"a", in.a.label},
+                  {"b", in.b.label},
+                  {"agree", r.agree},
                   {"mismatches", r.classes.count(compare::PixelClass::Mismatch)},
-                  {"color_max", r.color.stats.max}, {"report", report}});
+                  {"color_max", r.color.stats.max},
+                  {"report", report}});
   rows.push_back(compare_with_gl(args, in, in.a, *gl, gl_side, flat_differs, "raycast-gl"));
   rows.push_back(compare_with_gl(args, in, in.b, *gl, gl_side, flat_differs, "raster-gl"));
-  const nlohmann::json doc = {{"tool", "rayster compare --with-gl"}, {"scene", in.scene},
-                              {"shading", shading}, {"gl_renderer", gl->renderer},
-                              {"gl_version", gl->version}, {"pairs", rows}};
-  write_atomically((fs::path(args.out) / "pairs.json").string(), [&](const std::string& tmp) {
-    std::ofstream(tmp) << doc.dump(2) << "\n";
-  });
+  const nlohmann::json doc = {
+      {"tool", "rayster compare --with-gl"}, {"scene", in.scene},         {"shading", shading},
+      {"gl_renderer", gl->renderer},         {"gl_version", gl->version}, {"pairs", rows}};
+  write_atomically((fs::path(args.out) / "pairs.json").string(),
+                   [&](const std::string& tmp) { std::ofstream(tmp) << doc.dump(2) << "\n"; });
   bool all = true;
-  if (!args.quiet) fmt::print("\nrayster compare --with-gl: {} ({})\n  {:<16} {:>10} {:>14} {:>12}  {}\n",
-                              in.scene, gl->renderer, "pair", "mismatches", "same triangle", "colour max", "verdict");
+  if (!args.quiet)
+    fmt::print("\nrayster compare --with-gl: {} ({})\n  {:<16} {:>10} {:>14} {:>12}  {}\n",
+               in.scene, gl->renderer, "pair", "mismatches", "same triangle", "colour max",
+               "verdict");
   for (const nlohmann::json& row : rows) {
     all = all && row["agree"].get<bool>();
     if (args.quiet) continue;
-    const std::string same = row.contains("same_triangle_fraction")
-                                 ? fmt::format("{:.3f}%", row["same_triangle_fraction"].get<double>() * 100.0)
-                                 : "-";
+    const std::string same =
+        row.contains("same_triangle_fraction")
+            ? fmt::format("{:.3f}%", row["same_triangle_fraction"].get<double>() * 100.0)
+            : "-";
     fmt::print("  {:<16} {:>10} {:>14} {:>8.3g}/255  {}\n", row["pair"].get<std::string>(),
                row["mismatches"].get<std::size_t>(), same, row["color_max"].get<double>() * 255.0,
                row["agree"].get<bool>() ? "agree" : "DISAGREE");
@@ -259,17 +278,21 @@ void run_scene_mode(const CompareArgs& args) {
 }
 
 void run_file_mode(const CompareArgs& args) {
-  if (!args.size.empty()) throw InputError("", "--size", "is for scene mode; in file mode the files give the size");
-  if (!args.mutate.empty()) throw InputError("", "--mutate", "is for scene mode (it changes a renderer)");
-  if (args.with_gl) throw InputError("", "--with-gl", "is for scene mode (it renders the scene with OpenGL)");
+  if (!args.size.empty())
+    throw InputError("", "--size", "is for scene mode; in file mode the files give the size");
+  if (!args.mutate.empty())
+    throw InputError("", "--mutate", "is for scene mode (it changes a renderer)");
+  if (args.with_gl)
+    throw InputError("", "--with-gl", "is for scene mode (it renders the scene with OpenGL)");
   const std::string& path_a = args.inputs[0];
   const std::string& path_b = args.inputs[1];
   if (args.out.empty()) throw InputError("", "--out", "an output folder is required (--out DIR)");
   const Framebuffer a = read_exr(path_a);
   const Framebuffer b = read_exr(path_b);
   if (a.width != b.width || a.height != b.height)
-    throw InputError(path_b, "", fmt::format("is {}x{} but {} is {}x{}: the AOVs must be the same size",
-                                             b.width, b.height, path_a, a.width, a.height));
+    throw InputError(path_b, "",
+                     fmt::format("is {}x{} but {} is {}x{}: the AOVs must be the same size",
+                                 b.width, b.height, path_a, a.width, a.height));
   // The scene (optional): its triangles for the tie classes, at the files' size.
   std::optional<Scene> scene;
   std::unique_ptr<Frame> frame;
@@ -292,9 +315,17 @@ void run_file_mode(const CompareArgs& args) {
   in.geometry = frame.get();
   // The commands that explain a pixel of this scene in each renderer (SCENE when not given).
   const std::string scene_word = args.scene.empty() ? "SCENE" : args.scene;
-  in.a = {fs::path(path_a).filename().string(), path_a, &a, nullptr, nullptr,
+  in.a = {fs::path(path_a).filename().string(),
+          path_a,
+          &a,
+          nullptr,
+          nullptr,
           render_command("raycast", scene_word, args.shading, a.width, a.height, " --robust")};
-  in.b = {fs::path(path_b).filename().string(), path_b, &b, nullptr, nullptr,
+  in.b = {fs::path(path_b).filename().string(),
+          path_b,
+          &b,
+          nullptr,
+          nullptr,
           render_command("raster", scene_word, args.shading, a.width, a.height,
                          args.interp == "affine" ? " --interp affine" : "")};
   if (in.a.label == in.b.label) {
@@ -311,7 +342,8 @@ void run_compare_command(const CompareArgs& args) {
   }
   parse_interp(args.interp);  // checked in both modes
   const std::size_t n = args.inputs.size();
-  const std::size_t exr = std::size_t(std::count_if(args.inputs.begin(), args.inputs.end(), is_exr));
+  const std::size_t exr =
+      std::size_t(std::count_if(args.inputs.begin(), args.inputs.end(), is_exr));
   if (n <= 1 && exr == 0) return run_scene_mode(args);
   if (n == 2 && exr == 2) return run_file_mode(args);
   throw InputError("", "inputs",
@@ -330,9 +362,12 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("inputs", args->inputs,
                   "SCENE (JSON; default: the built-in scene), or two AOV files A.exr B.exr")
       ->expected(0, 2);
-  cmd->add_option("--out", args->out, "Output folder for the maps and reports (created if missing)");
-  cmd->add_option("--scene", args->scene, "File mode: the scene the AOVs were rendered from (checks the ties)");
-  cmd->add_option("--shading", args->shading, "Interpolation mode: flat, gouraud or phong (default phong)")
+  cmd->add_option("--out", args->out,
+                  "Output folder for the maps and reports (created if missing)");
+  cmd->add_option("--scene", args->scene,
+                  "File mode: the scene the AOVs were rendered from (checks the ties)");
+  cmd->add_option("--shading", args->shading,
+                  "Interpolation mode: flat, gouraud or phong (default phong)")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   cmd->add_option("--interp", args->interp, "The rasterizer's interpolation: perspective or affine")
       ->check(CLI::IsMember({"perspective", "affine"}))
@@ -343,11 +378,13 @@ void add_compare_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--mutate", args->mutate,
-                  "Scene mode: a deliberate mistake from the mutation catalogue (--list-mutations)");
+  cmd->add_option(
+      "--mutate", args->mutate,
+      "Scene mode: a deliberate mistake from the mutation catalogue (--list-mutations)");
   cmd->add_flag("--list-mutations", args->list_mutations, "Print the mutation catalogue and exit");
   cmd->add_option("--color-scale", args->color_scale,
-                  "Draw the colour-difference heat maps linearly from 0 to this (default: log scale 1e-8 .. 1)")
+                  "Draw the colour-difference heat maps linearly from 0 to this (default: log "
+                  "scale 1e-8 .. 1)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--with-gl", args->with_gl,
                 "Scene mode: also render with real OpenGL (OSMesa) and compare it with both "

@@ -25,8 +25,9 @@ struct GlArgs {
 
 void run_gl(GlArgs& args) {
   if (!args.render.explain.empty())
-    throw InputError("", "--explain", "is not available for gl: OpenGL cannot show its steps "
-                                      "(use rayster raster --explain X,Y)");
+    throw InputError("", "--explain",
+                     "is not available for gl: OpenGL cannot show its steps "
+                     "(use rayster raster --explain X,Y)");
   Scene scene = prepare(args.render);
   // llvmpipe reads LP_NUM_THREADS when the first context is made (gl/context.h).
   gl::set_llvmpipe_threads(args.render.options.threads);

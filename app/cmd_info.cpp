@@ -44,12 +44,13 @@ VertexSpaces follow_vertex(const Frame& frame, std::size_t object, std::size_t i
   const ShadedObject& so = frame.objects[object];
   VertexSpaces v;
   v.p_object = so.object->mesh.positions[index];
-  v.p_world = so.p_world[index];             // model matrix (vertex stage)
-  v.p_eye = so.varyings[index].p_eye;        // model-view matrix (vertex shader's v_e)
-  v.p_clip = so.p_clip[index];               // projection (gl_Position)
+  v.p_world = so.p_world[index];       // model matrix (vertex stage)
+  v.p_eye = so.varyings[index].p_eye;  // model-view matrix (vertex shader's v_e)
+  v.p_clip = so.p_clip[index];         // projection (gl_Position)
   v.in_front = v.p_clip.w > 0.0f;
   if (v.in_front) {
-    const raster::NdcVertex ndc = raster::perspective_divide({glm::dvec4(v.p_clip), glm::dvec3(0.0)});
+    const raster::NdcVertex ndc =
+        raster::perspective_divide({glm::dvec4(v.p_clip), glm::dvec3(0.0)});
     const raster::WindowVertex win = raster::viewport(frame.camera, ndc);
     v.p_ndc = ndc.p_ndc;
     v.p_window = win.p_window;
@@ -73,7 +74,8 @@ std::pair<std::size_t, std::size_t> parse_vertex(const Scene& scene, const std::
   if (!object) {
     std::size_t id = 0;
     const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), id);
-    if (ec == std::errc() && end == name.data() + name.size() && id < scene.objects.size()) object = id;
+    if (ec == std::errc() && end == name.data() + name.size() && id < scene.objects.size())
+      object = id;
   }
   if (!object) {
     std::string names;
@@ -85,14 +87,21 @@ std::pair<std::size_t, std::size_t> parse_vertex(const Scene& scene, const std::
   const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), index);
   const std::size_t count = scene.objects[*object].mesh.positions.size();
   if (ec != std::errc() || end != number.data() + number.size() || index >= count)
-    throw bad(fmt::format("vertex index must be a whole number from 0 to {} (object \"{}\" has {} vertices)",
-                          count - 1, scene.objects[*object].name, count));
+    throw bad(fmt::format(
+        "vertex index must be a whole number from 0 to {} (object \"{}\" has {} vertices)",
+        count - 1, scene.objects[*object].name, count));
   return {*object, index};
 }
 
-nlohmann::json json_vec(vec3 v) { return {v.x, v.y, v.z}; }
-nlohmann::json json_vec(vec4 v) { return {v.x, v.y, v.z, v.w}; }
-nlohmann::json json_vec(glm::dvec3 v) { return {v.x, v.y, v.z}; }
+nlohmann::json json_vec(vec3 v) {
+  return {v.x, v.y, v.z};
+}
+nlohmann::json json_vec(vec4 v) {
+  return {v.x, v.y, v.z, v.w};
+}
+nlohmann::json json_vec(glm::dvec3 v) {
+  return {v.x, v.y, v.z};
+}
 
 nlohmann::json to_json(const VertexSpaces& v) {
   nlohmann::json j = {{"object", json_vec(v.p_object)}, {"world", json_vec(v.p_world)},
@@ -103,11 +112,12 @@ nlohmann::json to_json(const VertexSpaces& v) {
   return j;
 }
 
-void print_vertex_table(const Frame& frame, std::size_t object, std::size_t index, const VertexSpaces& v) {
+void print_vertex_table(const Frame& frame, std::size_t object, std::size_t index,
+                        const VertexSpaces& v) {
   const Camera& cam = frame.camera;
   const CameraSettings& c = cam.settings();
-  fmt::print("Vertex {} of object {} \"{}\" through the 3D geometry pipeline (image {}x{})\n\n", index,
-             object, frame.objects[object].object->name, cam.width(), cam.height());
+  fmt::print("Vertex {} of object {} \"{}\" through the 3D geometry pipeline (image {}x{})\n\n",
+             index, object, frame.objects[object].object->name, cam.width(), cam.height());
   const auto row = [](const char* space, const std::string& value, const std::string& how) {
     fmt::print("  {:<7} {:<48} {}\n", space, value, how);
   };
@@ -116,26 +126,30 @@ void print_vertex_table(const Frame& frame, std::size_t object, std::size_t inde
   row("world", to_string(v.p_world), "model matrix (the object's transform list)");
   row("eye", to_string(v.p_eye), "view matrix: lookAt(eye, center, up)");
   row("clip", to_string(v.p_clip),
-      fmt::format("projection: perspective({}, {}/{}, {}, {})", c.fovy, cam.width(), cam.height(), c.near,
-                  c.far));
+      fmt::format("projection: perspective({}, {}/{}, {}, {})", c.fovy, cam.width(), cam.height(),
+                  c.near, c.far));
   if (!v.in_front) {
     row("NDC", "(none: clip w <= 0, behind the eye)", "divide by w: undefined here");
     row("window", "(none)", "");
     fmt::print("\n  eye depth d = -z_eye = {}; clip w = {}\n", -v.p_eye.z, v.p_clip.w);
-    fmt::print("  The vertex is behind the eye: the rasterizer clips its triangles at the near plane\n"
-               "  in clip space, before the divide (raster/clip.h).\n");
+    fmt::print(
+        "  The vertex is behind the eye: the rasterizer clips its triangles at the near plane\n"
+        "  in clip space, before the divide (raster/clip.h).\n");
     return;
   }
   row("NDC", to_string(vec3(v.p_ndc)), "divide by w: the warp (view volume -> [-1, 1]^3)");
   row("window", to_string(v.p_window), "viewport: pixels (y down), depth in [0, 1]");
   fmt::print("\n  eye depth d = -z_eye = {} = clip w\n", -v.p_eye.z);
   fmt::print("  1/w = {} (kept for perspective-correct interpolation)\n", v.inv_w);
-  const bool inside = std::abs(v.p_ndc.x) <= 1.0 && std::abs(v.p_ndc.y) <= 1.0 && std::abs(v.p_ndc.z) <= 1.0;
+  const bool inside =
+      std::abs(v.p_ndc.x) <= 1.0 && std::abs(v.p_ndc.y) <= 1.0 && std::abs(v.p_ndc.z) <= 1.0;
   if (inside)
-    fmt::print("  It lands in pixel ({}, {}), inside the view volume.\n", int(v.p_window.x), int(v.p_window.y));
+    fmt::print("  It lands in pixel ({}, {}), inside the view volume.\n", int(v.p_window.x),
+               int(v.p_window.y));
   else
-    fmt::print("  It lies outside the view volume (NDC outside [-1, 1]): clipping and the image bounds\n"
-               "  deal with it.\n");
+    fmt::print(
+        "  It lies outside the view volume (NDC outside [-1, 1]): clipping and the image bounds\n"
+        "  deal with it.\n");
 }
 
 // Every object's triangles and every vertex in every space, one JSON document.
@@ -146,21 +160,30 @@ nlohmann::json geometry_json(const Frame& frame) {
   nlohmann::json objects = nlohmann::json::array();
   for (std::size_t o = 0; o < frame.objects.size(); ++o) {
     const ShadedObject& so = frame.objects[o];
-    nlohmann::json spaces = {{"object", nlohmann::json::array()}, {"world", nlohmann::json::array()},
-                             {"eye", nlohmann::json::array()},    {"clip", nlohmann::json::array()},
-                             {"ndc", nlohmann::json::array()},    {"window", nlohmann::json::array()}};
+    nlohmann::json spaces = {
+        {"object", nlohmann::json::array()}, {"world", nlohmann::json::array()},
+        {"eye", nlohmann::json::array()},    {"clip", nlohmann::json::array()},
+        {"ndc", nlohmann::json::array()},    {"window", nlohmann::json::array()}};
     for (std::size_t i = 0; i < so.vertex_count(); ++i) {
       const nlohmann::json v = to_json(follow_vertex(frame, o, i));
-      for (const char* s : {"object", "world", "eye", "clip", "ndc", "window"}) spaces[s].push_back(v[s]);
+      for (const char* s : {"object", "world", "eye", "clip", "ndc", "window"})
+        spaces[s].push_back(v[s]);
     }
     nlohmann::json triangles = nlohmann::json::array();
     for (const uvec3& t : so.object->mesh.triangles) triangles.push_back({t.x, t.y, t.z});
-    objects.push_back({{"name", so.object->name}, {"objectID", o}, {"triangles", triangles},
+    objects.push_back({{"name", so.object->name},
+                       {"objectID", o},
+                       {"triangles", triangles},
                        {"vertices", spaces}});
   }
   return {{"image", {{"width", cam.width()}, {"height", cam.height()}}},
-          {"camera", {{"eye", json_vec(c.eye)}, {"center", json_vec(c.center)}, {"up", json_vec(c.up)},
-                      {"fovy", c.fovy}, {"near", c.near}, {"far", c.far}}},
+          {"camera",
+           {{"eye", json_vec(c.eye)},
+            {"center", json_vec(c.center)},
+            {"up", json_vec(c.up)},
+            {"fovy", c.fovy},
+            {"near", c.near},
+            {"far", c.far}}},
           {"objects", objects}};
 }
 
@@ -175,7 +198,8 @@ void add_info_command(CLI::App& app) {
     std::string geometry;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("info", "Print what a scene contains: objects, lights, materials, camera");
+  CLI::App* cmd =
+      app.add_subcommand("info", "Print what a scene contains: objects, lights, materials, camera");
   cmd->add_option("scene", args->scene_path, "Scene file (JSON); default: the built-in scene");
   cmd->add_option("--size", args->size, "Image size WxH, overriding the scene's");
   cmd->add_option("--vertex", args->vertex,

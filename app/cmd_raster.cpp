@@ -50,12 +50,14 @@ void run_raster(RasterArgs& args) {
   // with at most N workers.
   std::optional<tbb::global_control> limit;
   if (args.render.options.threads > 0)
-    limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(args.render.options.threads));
+    limit.emplace(tbb::global_control::max_allowed_parallelism,
+                  std::size_t(args.render.options.threads));
 
   const Frame frame = make_frame(scene, args.render.options);
   const bool quiet = args.render.quiet || args.render.json;
   if (args.render.explain_pixel) {
-    const raster::RasterExplanation e = raster::explain_pixel(frame, options, *args.render.explain_pixel);
+    const raster::RasterExplanation e =
+        raster::explain_pixel(frame, options, *args.render.explain_pixel);
     if (args.render.json)
       fmt::print("{}\n", raster::to_json(e, frame).dump(2));
     else

@@ -25,7 +25,7 @@ namespace {
 struct RaycastArgs {
   RenderArgs render;
   bool robust = false;
-  std::string terms;  // --terms OUT.exr ("" = none)
+  std::string terms;    // --terms OUT.exr ("" = none)
   bool warped = false;  // --warped: parallel rays in NDC (raycast/warped.h)
 };
 
@@ -44,15 +44,16 @@ void run_warped(RaycastArgs& args) {
   const Frame frame = make_frame(scene, args.render.options);
   const raycast::WarpedScene warped(frame, raycast::render_scene_options(frame, args.robust));
   if (!args.render.quiet)
-    fmt::print("warped into NDC: {} triangles whole, {} clipped at the near plane, {} dropped "
-               "(nearer than near), {} culled; {} pieces cast with parallel rays\n",
-               warped.triangles_kept(), warped.triangles_clipped(), warped.triangles_dropped(),
-               warped.triangles_culled(), warped.piece_count());
+    fmt::print(
+        "warped into NDC: {} triangles whole, {} clipped at the near plane, {} dropped "
+        "(nearer than near), {} culled; {} pieces cast with parallel rays\n",
+        warped.triangles_kept(), warped.triangles_clipped(), warped.triangles_dropped(),
+        warped.triangles_culled(), warped.piece_count());
   raycast::RaycastOptions options;
   options.robust = args.robust;
   options.progress = !args.render.quiet;
   options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
-  HitBuffer hits;  // the visibility buffer, kept only for --terms
+  HitBuffer hits;                           // the visibility buffer, kept only for --terms
   const Framebuffer fb =
       raycast::render_warped(warped, options, args.terms.empty() ? nullptr : &hits);
   write_outputs(args.render, fb);
@@ -83,7 +84,7 @@ void run_raycast(RaycastArgs& args) {
     options.robust = args.robust;
     options.progress = !args.render.quiet && !args.render.json;
     options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
-    HitBuffer hits;  // the visibility buffer, kept only for --terms
+    HitBuffer hits;                           // the visibility buffer, kept only for --terms
     const Framebuffer fb = raycast::render(embree, options, args.terms.empty() ? nullptr : &hits);
     write_outputs(args.render, fb);
     if (!args.terms.empty()) {

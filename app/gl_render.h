@@ -22,7 +22,7 @@ struct GlRender {
   Framebuffer fb;
   std::string renderer, version;  // GL_RENDERER, GL_VERSION
   int subpixel_bits = 0, depth_bits = 0;
-  double seconds = 0.0;           // context, upload and every pass
+  double seconds = 0.0;  // context, upload and every pass
 };
 
 // Renders `frame` with OpenGL (every AOV). Throws InputError when the build has no OpenGL

@@ -1,6 +1,5 @@
 // gl_render_none.cpp: render_with_gl in a build without OSMesa (app/CMakeLists.txt).
 #include "app/gl_render.h"
-
 #include "common/error.h"
 
 namespace rayster::app {

@@ -1,12 +1,12 @@
 #include "app/llvmpipe_bench.h"
 
 #include <fmt/core.h>
-#include <nlohmann/json.hpp>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <vector>
 
@@ -53,7 +53,8 @@ std::string run_self(std::vector<std::string> args, std::vector<std::string> env
   close(fds[1]);
   if (rc != 0) {
     close(fds[0]);
-    throw std::runtime_error(fmt::format("bench: cannot start a child process: {}", std::strerror(rc)));
+    throw std::runtime_error(
+        fmt::format("bench: cannot start a child process: {}", std::strerror(rc)));
   }
   std::string out;
   char buf[4096];
@@ -72,14 +73,14 @@ LlvmpipeResult measure_llvmpipe(const std::string& scene, int threads, int repea
                                 const std::string& shading, bool tunables) {
   std::vector<std::string> set = {fmt::format("LP_NUM_THREADS={}", threads)};
   set.push_back(fmt::format("GLIBC_TUNABLES={}", tunables ? kGlibcTunables : ""));
-  const std::string out =
-      run_self({"rayster", "bench", "gl", scene, "--in-process", "--json", "--repeats",
-                std::to_string(repeats), "--shading", shading},
-               environment_with(set));
+  const std::string out = run_self({"rayster", "bench", "gl", scene, "--in-process", "--json",
+                                    "--repeats", std::to_string(repeats), "--shading", shading},
+                                   environment_with(set));
   const nlohmann::json j = nlohmann::json::parse(out);
   LlvmpipeResult r;
   r.threads = j.at("lp_num_threads").get<int>();
-  r.frame_ms = {j.at("frame_ms").at("min").get<double>(), j.at("frame_ms").at("median").get<double>()};
+  r.frame_ms = {j.at("frame_ms").at("min").get<double>(),
+                j.at("frame_ms").at("median").get<double>()};
   r.renderer = j.at("gl_renderer").get<std::string>();
   r.version = j.at("gl_version").get<std::string>();
   r.tunables = j.at("glibc_tunables").get<std::string>();

@@ -21,10 +21,10 @@ inline constexpr const char* kGlibcTunables =
     "glibc.malloc.mmap_threshold=33554432";
 
 struct LlvmpipeResult {
-  int threads = 0;            // LP_NUM_THREADS
-  Stats frame_ms;             // clear + every object drawn + glFinish, min and median
+  int threads = 0;  // LP_NUM_THREADS
+  Stats frame_ms;   // clear + every object drawn + glFinish, min and median
   std::string renderer, version;
-  std::string tunables;       // GLIBC_TUNABLES as the child saw it ("" = none)
+  std::string tunables;  // GLIBC_TUNABLES as the child saw it ("" = none)
 };
 
 // Runs `rayster bench gl SCENE --in-process --json ...` as a child process of this program

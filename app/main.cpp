@@ -1,7 +1,7 @@
 // rayster: one program, one subcommand per tool. Run `rayster --help`.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   add_bench_raycast_command(*bench);
   add_bench_raster_command(*bench);
-  add_compare_command(app); add_bench_compare_command(*bench);
+  add_compare_command(app);
+  add_bench_compare_command(*bench);
 #ifdef RAYSTER_HAVE_GL
   add_gl_command(app);
   add_bench_gl_command(*bench);

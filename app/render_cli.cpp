@@ -14,9 +14,11 @@ namespace rayster::app {
 namespace fs = std::filesystem;
 
 void add_render_options(CLI::App& cmd, RenderArgs& args) {
-  cmd.add_option("scene", args.scene_path, "Scene file (JSON, docs/scene-format.md); default: the built-in scene");
+  cmd.add_option("scene", args.scene_path,
+                 "Scene file (JSON, docs/scene-format.md); default: the built-in scene");
   cmd.add_option("-o,--output", args.output, "Output image (.png, 8-bit colour)");
-  cmd.add_option("--aov", args.aov, "Also write every AOV (R G B A Z objectID primID N) as float OpenEXR (.exr)");
+  cmd.add_option("--aov", args.aov,
+                 "Also write every AOV (R G B A Z objectID primID N) as float OpenEXR (.exr)");
   cmd.add_option("--shading", args.shading, "Interpolation mode: flat, gouraud or phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
       ->capture_default_str();
@@ -59,15 +61,17 @@ void check_output(const std::string& path, const std::string& option, const std:
 
 ivec2 parse_size(const std::string& text, const std::string& option) {
   const auto x = text.find('x');
-  if (x == std::string::npos) throw InputError("", option, fmt::format("expected WxH, got \"{}\"", text));
+  if (x == std::string::npos)
+    throw InputError("", option, fmt::format("expected WxH, got \"{}\"", text));
   const ivec2 size{parse_int(text.substr(0, x), option, "WxH with whole numbers"),
                    parse_int(text.substr(x + 1), option, "WxH with whole numbers")};
   if (size.x <= 0 || size.y <= 0)
     throw InputError("", option, fmt::format("width and height must be positive, got {}", text));
   if (size.x > kMaxImageSide || size.y > kMaxImageSide ||
       (long long)size.x * size.y > kMaxImagePixels)
-    throw InputError("", option, fmt::format("{} is larger than the limit ({} per side, {} pixels)",
-                                             text, kMaxImageSide, kMaxImagePixels));
+    throw InputError("", option,
+                     fmt::format("{} is larger than the limit ({} per side, {} pixels)", text,
+                                 kMaxImageSide, kMaxImagePixels));
   return size;
 }
 
@@ -83,7 +87,8 @@ ShadingMode parse_shading(const std::string& text) {
   if (text == "flat") return ShadingMode::Flat;
   if (text == "gouraud") return ShadingMode::Gouraud;
   if (text == "phong") return ShadingMode::Phong;
-  throw InputError("", "--shading", fmt::format("expected flat, gouraud or phong, got \"{}\"", text));
+  throw InputError("", "--shading",
+                   fmt::format("expected flat, gouraud or phong, got \"{}\"", text));
 }
 
 CullMode parse_cull(const std::string& text) {
@@ -107,7 +112,8 @@ Scene prepare(RenderArgs& args) {
   if (!args.explain.empty()) args.explain_pixel = parse_pixel(args.explain, "--explain");
   if (args.json && !args.explain_pixel) throw InputError("", "--json", "goes with --explain X,Y");
   if (args.output.empty() && !args.explain_pixel)
-    throw InputError("", "-o", "an output image is required (-o OUT.png), unless --explain X,Y is given");
+    throw InputError("", "-o",
+                     "an output image is required (-o OUT.png), unless --explain X,Y is given");
 
   // Check every output before the (possibly long) render, so a bad path fails at once.
   if (!args.output.empty()) check_output(args.output, "-o", ".png", args.scene_path);
@@ -121,10 +127,11 @@ Scene prepare(RenderArgs& args) {
   if (args.explain_pixel) {
     const ivec2 p = *args.explain_pixel;
     if (p.x < 0 || p.y < 0 || p.x >= scene.image.width || p.y >= scene.image.height)
-      throw InputError("", "--explain",
-                       fmt::format("pixel {},{} is outside the {}x{} image (x in [0, {}], y in [0, {}])",
-                                   p.x, p.y, scene.image.width, scene.image.height,
-                                   scene.image.width - 1, scene.image.height - 1));
+      throw InputError(
+          "", "--explain",
+          fmt::format("pixel {},{} is outside the {}x{} image (x in [0, {}], y in [0, {}])", p.x,
+                      p.y, scene.image.width, scene.image.height, scene.image.width - 1,
+                      scene.image.height - 1));
   }
   return scene;
 }

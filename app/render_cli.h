@@ -5,10 +5,9 @@
 // --size, check output paths before rendering, write the outputs atomically.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "common/framebuffer.h"
 #include "common/math.h"
@@ -22,14 +21,14 @@ struct RenderArgs {
   std::string output;      // -o: PNG
   std::string aov;         // --aov: EXR ("" = none)
   std::string shading = "phong";
-  std::string size;        // "WxH" ("" = the scene's)
+  std::string size;  // "WxH" ("" = the scene's)
   std::string cull = "none";
   int threads = 0;
-  std::string explain;     // "X,Y" ("" = no explain)
+  std::string explain;  // "X,Y" ("" = no explain)
   bool json = false;
   bool quiet = false;
 
-  RenderOptions options;             // parsed from the strings above by prepare()
+  RenderOptions options;  // parsed from the strings above by prepare()
   std::optional<ivec2> explain_pixel;
 };
 

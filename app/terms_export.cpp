@@ -2,11 +2,10 @@
 // comes from compare::hit_terms, which calls common's lighting_terms.
 #include "app/terms_export.h"
 
+#include <OpenImageIO/imagebuf.h>
 #include <fmt/core.h>
 
 #include <filesystem>
-
-#include <OpenImageIO/imagebuf.h>
 
 #include "common/error.h"
 #include "common/image_io.h"

@@ -33,8 +33,8 @@ class Camera {
  public:
   Camera(const CameraSettings& settings, int width, int height);
 
-  const mat4& view() const { return view_; }               // world -> eye
-  const mat4& projection() const { return projection_; }   // eye -> clip
+  const mat4& view() const { return view_; }                        // world -> eye
+  const mat4& projection() const { return projection_; }            // eye -> clip
   const mat4& view_projection() const { return view_projection_; }  // world -> clip
   const CameraSettings& settings() const { return settings_; }
   int width() const { return width_; }

@@ -66,14 +66,11 @@ class BatchShader {
                 "Varyings is p_eye n_eye uv | color color_back, 8 floats each");
 
   BatchShader(const Frame& frame, FramebufferTile& out, bool aovs)
-      : frame_(frame),
-        aovs_(aovs),
-        color_(out.color.data()),
-        normal_(out.normal.data()) {
+      : frame_(frame), aovs_(aovs), color_(out.color.data()), normal_(out.normal.data()) {
     FragmentBatch& b = batch_;
     float* const rows[kVaryingFloats] = {
-        b.p_eye[0], b.p_eye[1], b.p_eye[2], b.n_eye[0], b.n_eye[1], b.n_eye[2],
-        b.uv[0],    b.uv[1],    b.color[0], b.color[1], b.color[2], b.color[3],
+        b.p_eye[0],      b.p_eye[1],      b.p_eye[2],      b.n_eye[0],     b.n_eye[1], b.n_eye[2],
+        b.uv[0],         b.uv[1],         b.color[0],      b.color[1],     b.color[2], b.color[3],
         b.color_back[0], b.color_back[1], b.color_back[2], b.color_back[3]};
     std::copy_n(rows, kVaryingFloats, rows_);
   }
@@ -249,8 +246,7 @@ class BatchShader {
   // fragments j of a block: a varying of N components, a, b and c its values at the triangle's
   // three vertices. (The pointers are parameters so that __restrict holds.)
   template <int N>
-  [[gnu::always_inline]] static void blend_one(const float* __restrict a,
-                                               const float* __restrict b,
+  [[gnu::always_inline]] static void blend_one(const float* __restrict a, const float* __restrict b,
                                                const float* __restrict c,
                                                const float* __restrict w1,
                                                const float* __restrict w2,
@@ -295,8 +291,8 @@ class BatchShader {
   // flat array of floats (Varyings is 16 floats, no padding).
   const std::int32_t* triangle_vertices_ = nullptr;
   const float* varying_floats_ = nullptr;
-  bool reads_half_[2] = {false, false};  // the program reads a varying of this half
-  float* rows_[kVaryingFloats];           // the batch's array of each float of Varyings
+  bool reads_half_[2] = {false, false};        // the program reads a varying of this half
+  float* rows_[kVaryingFloats];                // the batch's array of each float of Varyings
   alignas(64) float blended_[kBlock * kHalf];  // a block's blended half, fragment by fragment
   const TriangleOut* facing_ = nullptr;
   VaryingsRead read_;
@@ -332,8 +328,8 @@ void write_background(FramebufferTile& out, std::size_t begin, std::size_t end, 
 // lecture 04: color <- shader(A, i, j), once per pixel
 // (Built, like the lighting, for AVX-512, AVX2 and baseline SSE2: the blending and writing
 // loops inlined here vectorize with the machine's widest registers.)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Framebuffer& fb) {
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void shade_tile(
+    const Frame& frame, const HitBuffer& hits, const Tile& tile, Framebuffer& fb) {
   const vec4 background(frame.scene->image.background, 0.0f);
   // The tile is assembled in cache (one per thread, reused) and then stored in one go.
   static thread_local FramebufferTile out;

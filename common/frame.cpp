@@ -5,7 +5,9 @@ namespace rayster {
 namespace {
 // The inverse transpose of the model-view's upper 3x3: transforms normals so they stay
 // perpendicular to the surface under non-uniform scale.
-mat3 normal_matrix(const mat4& model_view) { return glm::transpose(glm::inverse(mat3(model_view))); }
+mat3 normal_matrix(const mat4& model_view) {
+  return glm::transpose(glm::inverse(mat3(model_view)));
+}
 }  // namespace
 
 Frame::Frame(const Scene& s, const RenderOptions& o)

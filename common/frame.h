@@ -25,8 +25,8 @@ struct Frame {
   const Scene* scene = nullptr;
   RenderOptions options;
   Camera camera;
-  std::vector<EyeLight> lights;        // the scene's lights, moved into eye space
-  std::vector<ShadedObject> objects;   // objectID order
+  std::vector<EyeLight> lights;       // the scene's lights, moved into eye space
+  std::vector<ShadedObject> objects;  // objectID order
 
   // Runs everything above again from the scene as it is now (its camera, lights or objects
   // may have moved: the next frame), reusing the vertex stage's arrays.

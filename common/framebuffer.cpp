@@ -25,7 +25,9 @@ void* allocate_aov(std::size_t bytes) {
   return p;
 }
 
-void free_aov(void* p) { std::free(p); }
+void free_aov(void* p) {
+  std::free(p);
+}
 
 Framebuffer::Framebuffer(int w, int h, vec3 background, bool aovs)
     : width(w), height(h), color(pixel_count(), vec4(background, 0.0f)) {

@@ -30,7 +30,9 @@ struct AovAllocator {
   T* allocate(std::size_t n) { return static_cast<T*>(allocate_aov(n * sizeof(T))); }
   void deallocate(T* p, std::size_t) { free_aov(p); }
   template <class U>
-  bool operator==(const AovAllocator<U>&) const { return true; }
+  bool operator==(const AovAllocator<U>&) const {
+    return true;
+  }
 };
 
 // An AOV's pixels, row by row.

@@ -42,7 +42,9 @@ void store_rows(const T* from, std::size_t pitch, const Tile& t, T* to, int widt
 }
 
 #if defined(__SSE2__)
-void fence_streaming_stores() { _mm_sfence(); }  // they are weakly ordered: publish them
+void fence_streaming_stores() {
+  _mm_sfence();
+}  // they are weakly ordered: publish them
 #else
 void fence_streaming_stores() {}
 #endif

@@ -14,9 +14,9 @@ inline constexpr std::int32_t kBackground = -1;  // objectID and primID of an em
 
 struct Hit {
   float depth = std::numeric_limits<float>::infinity();  // eye depth d = -z_eye
-  std::int32_t object = kBackground;  // objectID: index in the scene's objects
-  std::int32_t prim = kBackground;    // primID: triangle index in the object's mesh
-  float b1 = 0.0f;  // barycentric weight of the triangle's vertex 1 (Embree's u)
+  std::int32_t object = kBackground;                     // objectID: index in the scene's objects
+  std::int32_t prim = kBackground;  // primID: triangle index in the object's mesh
+  float b1 = 0.0f;                  // barycentric weight of the triangle's vertex 1 (Embree's u)
   float b2 = 0.0f;  // barycentric weight of vertex 2 (Embree's v); vertex 0 gets 1 - b1 - b2
 
   bool background() const { return object == kBackground; }
@@ -58,8 +58,8 @@ struct HitBuffer {
       return std::equal(a.begin(), a.begin() + std::ptrdiff_t(n), b.begin());
     };
     return width == o.width && height == o.height && x0 == o.x0 && y0 == o.y0 &&
-           same(depth, o.depth) && same(object, o.object) && same(prim, o.prim) &&
-           same(b1, o.b1) && same(b2, o.b2);
+           same(depth, o.depth) && same(object, o.object) && same(prim, o.prim) && same(b1, o.b1) &&
+           same(b2, o.b2);
   }
 
  private:

@@ -30,7 +30,8 @@ void check_output_path(const std::string& path) {
   if (!fs::is_directory(dir, ec))
     throw InputError(path, "", fmt::format("cannot write: folder {} does not exist", dir.string()));
   if (access(dir.c_str(), W_OK) != 0)
-    throw InputError(path, "", fmt::format("cannot write: folder {} is not writable", dir.string()));
+    throw InputError(path, "",
+                     fmt::format("cannot write: folder {} is not writable", dir.string()));
 }
 
 void write_atomically(const std::string& path,
@@ -75,8 +76,8 @@ void write_png(const Framebuffer& fb, const std::string& path) {
 
 namespace {
 constexpr int kExrChannels = 10;
-const char* const kExrChannelNames[kExrChannels] = {"R", "G", "B", "A", "Z", "objectID", "primID",
-                                                    "N.x", "N.y", "N.z"};
+const char* const kExrChannelNames[kExrChannels] = {"R",        "G",      "B",   "A",   "Z",
+                                                    "objectID", "primID", "N.x", "N.y", "N.z"};
 }  // namespace
 
 void write_exr(const Framebuffer& fb, const std::string& path) {

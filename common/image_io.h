@@ -3,11 +3,11 @@
 // interrupted write never leaves a half-written file or clobbers an existing one.
 #pragma once
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <cstdint>
 #include <functional>
 #include <string>
-
-#include <OpenImageIO/imagebuf.h>
 
 #include "common/framebuffer.h"
 
@@ -31,6 +31,7 @@ void write_image(const OIIO::ImageBuf& image, const std::string& path);
 void check_output_path(const std::string& path);
 // Calls write(tmp) with a temporary path beside `path`, then renames tmp onto path. On any
 // error the temporary file is removed and an InputError naming `path` is thrown.
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write);
 
 }  // namespace rayster

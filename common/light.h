@@ -32,8 +32,8 @@ struct Light {
 
 struct LightModel {
   vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};  // I_La, GL_LIGHT_MODEL_AMBIENT
-  bool local_viewer = false;  // false: V = (0, 0, 1); true: V = normalize(-P)
-  bool two_side = false;      // true: back faces are lit with the negated normal
+  bool local_viewer = false;             // false: V = (0, 0, 1); true: V = normalize(-P)
+  bool two_side = false;                 // true: back faces are lit with the negated normal
 };
 
 std::string to_string(const Light& l);

@@ -100,7 +100,8 @@ std::vector<EyeLight> lights_to_eye(std::span<const Light> lights, const mat4& v
 // lecture 08: the one lighting function both shader programs call
 vec4 shade_opengl(const Material& m, const LightModel& model, std::span<const EyeLight> lights,
                   vec3 p_eye, vec3 n_eye) {
-  return lighting::clamp_color(light_fragment(m, model, lights, p_eye, n_eye, DiscardTerms{}), m.diffuse.w);
+  return lighting::clamp_color(light_fragment(m, model, lights, p_eye, n_eye, DiscardTerms{}),
+                               m.diffuse.w);
 }
 
 LightingTerms lighting_terms(const Material& m, const LightModel& model,

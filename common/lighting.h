@@ -22,13 +22,13 @@ namespace rayster {
 
 // A light moved into eye space once per frame.
 struct EyeLight {
-  vec4 position;  // eye space; w = 0: unit direction towards the light
+  vec4 position;        // eye space; w = 0: unit direction towards the light
   vec3 spot_direction;  // eye space, unit
   float cos_cutoff;     // cos(spot_cutoff); only used when `spot`
   float spot_exponent;
-  bool spot;            // positional light with a cutoff other than 180
+  bool spot;                        // positional light with a cutoff other than 180
   vec3 ambient, diffuse, specular;  // a_i, d_i, s_i (rgb)
-  float k0, k1, k2;     // constant, linear, quadratic attenuation
+  float k0, k1, k2;                 // constant, linear, quadratic attenuation
 };
 
 // World-frame lights go through the view matrix; eye-frame lights are taken as they are.
@@ -37,9 +37,9 @@ std::vector<EyeLight> lights_to_eye(std::span<const Light> lights, const mat4& v
 // One light's contribution, every factor kept apart (already multiplied by att * spot).
 // lecture 10: one light's terms kept apart (ambient, diffuse, specular, att, spot)
 struct LightTerms {
-  vec3 ambient{0.0f};   // att * spot * a_m * a_i
-  vec3 diffuse{0.0f};   // att * spot * max(n.VP, 0) * d_m * d_i
-  vec3 specular{0.0f};  // att * spot * f * max(n.h, 0)^s_m * s_m * s_i
+  vec3 ambient{0.0f};        // att * spot * a_m * a_i
+  vec3 diffuse{0.0f};        // att * spot * max(n.VP, 0) * d_m * d_i
+  vec3 specular{0.0f};       // att * spot * f * max(n.h, 0)^s_m * s_m * s_i
   float attenuation = 1.0f;  // att_i
   float spot = 1.0f;         // spot_i
   float n_dot_vp = 0.0f;     // n.VP (unclamped)
@@ -52,8 +52,8 @@ struct LightingTerms {
   vec3 emission{0.0f};        // e_m
   vec3 global_ambient{0.0f};  // a_m * A_global
   std::vector<LightTerms> lights;
-  vec3 sum{0.0f};      // everything added up, before the clamp
-  vec4 color{0.0f};    // clamped to [0, 1]; alpha = d_m.a
+  vec3 sum{0.0f};    // everything added up, before the clamp
+  vec4 color{0.0f};  // clamped to [0, 1]; alpha = d_m.a
 };
 
 // The fast path for renders: the clamped colour.

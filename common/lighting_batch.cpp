@@ -21,8 +21,8 @@ namespace {
 // are inlined into shade_opengl, so that each of its three versions vectorizes them its way.
 
 // sum[i] <- e_m + a_m A_global
-[[gnu::always_inline]] inline void start_sum(vec3 base, int count, float* __restrict r, float* __restrict g,
-                      float* __restrict b) {
+[[gnu::always_inline]] inline void start_sum(vec3 base, int count, float* __restrict r,
+                                             float* __restrict g, float* __restrict b) {
   for (int i = 0; i < count; ++i) {
     r[i] = base.x;
     g[i] = base.y;
@@ -107,7 +107,8 @@ template <bool kLocalViewer, bool kDirectional, bool kSpot>
     out[i] = 1.0f;
     b[i] = lighting::whole_base(x[i], floor);
   }
-  lighting::squaring_steps(n, [&] { multiply_all(count, out, b); }, [&] { square_all(count, b); });
+  lighting::squaring_steps(
+      n, [&] { multiply_all(count, out, b); }, [&] { square_all(count, b); });
 }
 
 // Step 2: the powers, in loops of their own.
@@ -182,8 +183,9 @@ template <bool kLocalViewer>
 }
 
 // Each channel clamped to [0, 1]; alpha is d_m's.
-[[gnu::always_inline]] inline void clamp_sum(const Material& m, int count, float* __restrict r, float* __restrict g,
-                      float* __restrict b, float* __restrict a) {
+[[gnu::always_inline]] inline void clamp_sum(const Material& m, int count, float* __restrict r,
+                                             float* __restrict g, float* __restrict b,
+                                             float* __restrict a) {
   const float alpha = m.diffuse.w;
   for (int i = 0; i < count; ++i) {
     const vec4 c = lighting::clamp_color(vec3(r[i], g[i], b[i]), alpha);
@@ -196,9 +198,9 @@ template <bool kLocalViewer>
 
 }  // namespace
 
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-void shade_opengl(const Material& m, const LightModel& model, std::span<const EyeLight> lights,
-                  int count, Vec3Arrays p_eye, Vec3Arrays n_eye, Vec4Out color) {
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void shade_opengl(
+    const Material& m, const LightModel& model, std::span<const EyeLight> lights, int count,
+    Vec3Arrays p_eye, Vec3Arrays n_eye, Vec4Out color) {
   const lighting::MaterialTerms k = lighting::material_terms(m);
   Scratch s;
   for (int at = 0; at < count; at += kChunk) {  // a chunk of points at a time

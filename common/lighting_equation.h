@@ -60,14 +60,19 @@ inline void squaring_steps(int n, Multiply&& multiply, Square&& square) {
 }
 
 // floor for a whole exponent n: x <= floor means x^n <= 2^-126.
-inline float whole_floor(int n) { return ::exp2f(-126.0f / float(n)); }
+inline float whole_floor(int n) {
+  return ::exp2f(-126.0f / float(n));
+}
 // The squaring's starting b: x, or 0 at or under floor (so that b b never goes denormal).
-inline float whole_base(float x, float floor) { return x > floor ? x : 0.0f; }
+inline float whole_base(float x, float floor) {
+  return x > floor ? x : 0.0f;
+}
 
 // x^n for a whole exponent n >= 1 (whole_exponent), by squaring.
 inline float pow_whole(float x, int n) {
   float r = 1.0f, b = whole_base(x, whole_floor(n));
-  squaring_steps(n, [&] { r *= b; }, [&] { b *= b; });
+  squaring_steps(
+      n, [&] { r *= b; }, [&] { b *= b; });
   return r;
 }
 
@@ -122,7 +127,8 @@ inline LightKind kind_of(const EyeLight& light) {
 //   light_geometry   where the light is from the point: att, n.VP, n.h, the spot's cosine
 //   pow_0_0_is_1     the two powers: max(c, 0)^e_j (spot_factor: in the cone or not) and
 //                    max(n.h, 0)^s_m
-//   combine_terms    att_i * spot_i * ( a_m a_i + max(n.VP, 0) d_m d_i + f_i max(n.h, 0)^s_m s_m s_i )
+//   combine_terms    att_i * spot_i * ( a_m a_i + max(n.VP, 0) d_m d_i + f_i max(n.h, 0)^s_m s_m
+//   s_i )
 // light_terms is the three in a row, for one point.
 
 // The light's geometry at a point: every factor of its share but the two powers.
@@ -168,8 +174,12 @@ inline LightGeometry light_geometry(const EyeLight& light, LightKind kind, vec3 
 
 // The bases of the two powers: max(c, 0) for the spot (cos(radians(90)) in float is -4e-8,
 // and pow of a negative is NaN) and max(n.h, 0) for the highlight.
-inline float cone_base(float cos_spot) { return std::max(cos_spot, 0.0f); }
-inline float highlight_base(float n_dot_h) { return std::max(n_dot_h, 0.0f); }
+inline float cone_base(float cos_spot) {
+  return std::max(cos_spot, 0.0f);
+}
+inline float highlight_base(float n_dot_h) {
+  return std::max(n_dot_h, 0.0f);
+}
 
 // spot_i from the cosine c and cone = max(c, 0)^e_j: inside the cone (c >= cos beta_j) cone,
 // else 0; 1 for a light that is no spot.
@@ -188,7 +198,7 @@ inline LightTerms combine_terms(const MaterialTerms& m, const EyeLight& light,
   LightTerms t;
   // Each colour product (a_m a_i, d_m d_i, s_m s_i) is the same at every point: grouped so,
   // the batch works it out once per light, and each term is one more product per channel.
-  t.ambient = scale * (m.k_a * light.ambient);                               // k_a I_La,j
+  t.ambient = scale * (m.k_a * light.ambient);                                 // k_a I_La,j
   t.diffuse = (scale * std::max(g.n_dot_vp, 0.0f)) * (m.k_d * light.diffuse);  // k_d I_Ld,j (N.L)_+
   t.specular = (scale * B * highlight) * (m.k_s * light.specular);  // B_j k_s I_Ls,j (N.H)_+^n_s
   t.attenuation = g.att;

@@ -11,11 +11,11 @@ namespace rayster {
 
 struct Material {
   std::string name;
-  vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};  // k_e, GL_EMISSION
-  vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};   // k_a, GL_AMBIENT
-  vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};   // k_d, GL_DIFFUSE (its alpha is the fragment's alpha)
-  vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};  // k_s, GL_SPECULAR
-  float shininess = 0.0f;                 // n_s, GL_SHININESS, in [0, 128]
+  vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};   // k_e, GL_EMISSION
+  vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};    // k_a, GL_AMBIENT
+  vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};    // k_d, GL_DIFFUSE (its alpha is the fragment's alpha)
+  vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};   // k_s, GL_SPECULAR
+  float shininess = 0.0f;                  // n_s, GL_SHININESS, in [0, 128]
   std::shared_ptr<const Texture> texture;  // modulates the lit colour (GL_MODULATE); may be null
   TextureFilter texture_filter = TextureFilter::Bilinear;
 };

@@ -6,8 +6,12 @@ namespace rayster {
 
 // fmt's plain {} prints the shortest text that reads back as the same float (0.05, not
 // 0.0500000007).
-std::string to_string(vec2 v) { return fmt::format("({}, {})", v.x, v.y); }
-std::string to_string(vec3 v) { return fmt::format("({}, {}, {})", v.x, v.y, v.z); }
+std::string to_string(vec2 v) {
+  return fmt::format("({}, {})", v.x, v.y);
+}
+std::string to_string(vec3 v) {
+  return fmt::format("({}, {}, {})", v.x, v.y, v.z);
+}
 std::string to_string(vec4 v) {
   return fmt::format("({}, {}, {}, {})", v.x, v.y, v.z, v.w);
 }

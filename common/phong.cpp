@@ -46,8 +46,8 @@ FragmentOut fragment_shader(const FragmentIn& in, const Uniforms& u) {
 //   GL_MODULATE by the texture                                  (modulate_texture)
 void fragment_shader(FragmentBatch& f, const Uniforms& u) {
   normalize_normals(f, u.light_model->two_side);
-  shade_opengl(*u.material, *u.light_model, u.lights, f.count,
-               {f.p_eye[0], f.p_eye[1], f.p_eye[2]}, {f.out_n[0], f.out_n[1], f.out_n[2]},
+  shade_opengl(*u.material, *u.light_model, u.lights, f.count, {f.p_eye[0], f.p_eye[1], f.p_eye[2]},
+               {f.out_n[0], f.out_n[1], f.out_n[2]},
                {f.out_color[0], f.out_color[1], f.out_color[2], f.out_color[3]});
   modulate_texture(f, *u.material);
 }

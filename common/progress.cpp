@@ -20,7 +20,8 @@ Progress::Progress(std::string label, std::size_t total)
 
 Progress::~Progress() {
   if (drawn_) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     fmt::print("\r{}: 100% ({:.1f} s)\n", label_, s);
     std::fflush(stdout);
   }

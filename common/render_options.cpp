@@ -4,9 +4,12 @@ namespace rayster {
 
 std::string to_string(ShadingMode m) {
   switch (m) {
-    case ShadingMode::Flat: return "flat";
-    case ShadingMode::Gouraud: return "gouraud";
-    case ShadingMode::Phong: return "phong";
+    case ShadingMode::Flat:
+      return "flat";
+    case ShadingMode::Gouraud:
+      return "gouraud";
+    case ShadingMode::Phong:
+      return "phong";
   }
   return "?";
 }
@@ -15,6 +18,8 @@ std::string to_string(Interpolation i) {
   return i == Interpolation::Perspective ? "perspective" : "affine";
 }
 
-std::string to_string(CullMode c) { return c == CullMode::None ? "none" : "back"; }
+std::string to_string(CullMode c) {
+  return c == CullMode::None ? "none" : "back";
+}
 
 }  // namespace rayster

@@ -34,9 +34,9 @@ struct CameraSettings {  // glm::lookAt(eye, center, up) and glm::perspective(fo
 
 struct Object {
   std::string name;
-  int material = 0;   // index into Scene::materials
-  Mesh mesh;          // object space
-  mat4 model{1.0f};   // object -> world: the transform list multiplied left to right
+  int material = 0;    // index into Scene::materials
+  Mesh mesh;           // object space
+  mat4 model{1.0f};    // object -> world: the transform list multiplied left to right
   std::string source;  // where the mesh came from: "sphere slices=32 ..." or the OBJ path
 };
 

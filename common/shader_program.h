@@ -51,8 +51,8 @@ struct TriangleOut {
 
 // What the fragment shader reads.
 struct FragmentIn {
-  Varyings varyings;      // interpolated at the pixel
-  TriangleOut triangle;   // the triangle it came from
+  Varyings varyings;     // interpolated at the pixel
+  TriangleOut triangle;  // the triangle it came from
 };
 
 // What the fragment shader writes: the colour and the shading normal (the N AOV).

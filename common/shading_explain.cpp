@@ -9,9 +9,15 @@ namespace rayster {
 
 using nlohmann::json;
 
-json to_json(vec2 v) { return json::array({v.x, v.y}); }
-json to_json(vec3 v) { return json::array({v.x, v.y, v.z}); }
-json to_json(vec4 v) { return json::array({v.x, v.y, v.z, v.w}); }
+json to_json(vec2 v) {
+  return json::array({v.x, v.y});
+}
+json to_json(vec3 v) {
+  return json::array({v.x, v.y, v.z});
+}
+json to_json(vec4 v) {
+  return json::array({v.x, v.y, v.z, v.w});
+}
 
 // lecture 10: --explain prints every term of the equation for one pixel
 ShadingExplanation explain_shading(const Frame& frame, const Hit& hit) {
@@ -36,8 +42,8 @@ ShadingExplanation explain_shading(const Frame& frame, const Hit& hit) {
       const Varyings& a = e.vertices[0];
       e.lit_point_eye = (a.p_eye + e.vertices[1].p_eye + e.vertices[2].p_eye) / 3.0f;
       e.lit_normal_eye = e.in.triangle.face_normal;
-      e.terms = lighting_terms(*u.material, *u.light_model, u.lights, e.lit_point_eye,
-                               e.lit_normal_eye);
+      e.terms =
+          lighting_terms(*u.material, *u.light_model, u.lights, e.lit_point_eye, e.lit_normal_eye);
       break;
     }
     case ShadingMode::Gouraud: {  // lit at each vertex; the colours are blended
@@ -54,8 +60,8 @@ ShadingExplanation explain_shading(const Frame& frame, const Hit& hit) {
     case ShadingMode::Phong: {  // lit at the fragment with the interpolated, renormalized normal
       e.lit_point_eye = e.in.varyings.p_eye;
       e.lit_normal_eye = e.out.n_eye;
-      e.terms = lighting_terms(*u.material, *u.light_model, u.lights, e.lit_point_eye,
-                               e.lit_normal_eye);
+      e.terms =
+          lighting_terms(*u.material, *u.light_model, u.lights, e.lit_point_eye, e.lit_normal_eye);
       break;
     }
   }

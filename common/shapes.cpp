@@ -34,7 +34,8 @@ constexpr double kPi = 3.14159265358979323846;
 // More triangles than this is almost certainly a typo in a scene file, and would run out of
 // memory long before anything was rendered.
 constexpr std::int64_t kMaxTriangles = std::int64_t(32) << 20;
-static_assert(3 * kMaxTriangles <= std::int64_t(kMaxVertices), "a generated mesh is never too large");
+static_assert(3 * kMaxTriangles <= std::int64_t(kMaxVertices),
+              "a generated mesh is never too large");
 
 // --- Tables of shared values ------------------------------------------------------------------
 

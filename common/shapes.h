@@ -17,19 +17,19 @@ struct SphereShape {  // centred at the origin; stacks from +y (north pole) to -
   int slices = 32;  // around the y axis, >= 3
   int stacks = 16;  // pole to pole, >= 2
 };
-struct CubeShape {  // axis-aligned, centred at the origin
+struct CubeShape {    // axis-aligned, centred at the origin
   float size = 1.0f;  // edge length (as glutSolidCube)
   int divisions = 1;  // quads per edge on each face, >= 1
 };
-struct PlaneShape {  // in the xz plane (y = 0), normal +y, centred at the origin; not closed
+struct PlaneShape {   // in the xz plane (y = 0), normal +y, centred at the origin; not closed
   float size = 1.0f;  // edge length
   int divisions = 1;  // quads per edge, >= 1
 };
 struct CylinderShape {  // axis y, from y = -height/2 to +height/2
   float radius = 1.0f;
   float height = 2.0f;
-  int slices = 32;  // >= 3
-  int stacks = 1;   // >= 1
+  int slices = 32;   // >= 3
+  int stacks = 1;    // >= 1
   bool caps = true;  // closed with discs at both ends
 };
 struct ConeShape {  // axis y, base disc at y = -height/2, apex at +height/2
@@ -37,17 +37,17 @@ struct ConeShape {  // axis y, base disc at y = -height/2, apex at +height/2
   float height = 2.0f;
   int slices = 32;  // >= 3
   int stacks = 1;   // >= 1
-  bool cap = true;   // closed with the base disc
+  bool cap = true;  // closed with the base disc
 };
-struct TorusShape {  // around the y axis, centred at the origin
+struct TorusShape {            // around the y axis, centred at the origin
   float major_radius = 1.0f;   // centre of the tube
   float minor_radius = 0.25f;  // radius of the tube
-  int rings = 32;  // around the y axis, >= 3
-  int sides = 16;  // around the tube, >= 3
+  int rings = 32;              // around the y axis, >= 3
+  int sides = 16;              // around the tube, >= 3
 };
-struct TeapotShape {  // Newell's Utah teapot from its 32 published Bezier patches
-  float size = 1.0f;      // total height, base (y = 0) to the top of the lid knob
-  int subdivisions = 8;   // quads per patch edge, >= 1
+struct TeapotShape {     // Newell's Utah teapot from its 32 published Bezier patches
+  float size = 1.0f;     // total height, base (y = 0) to the top of the lid knob
+  int subdivisions = 8;  // quads per patch edge, >= 1
 };
 
 using ShapeSpec = std::variant<SphereShape, CubeShape, PlaneShape, CylinderShape, ConeShape,

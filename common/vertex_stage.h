@@ -16,8 +16,8 @@ struct ShadedObject {
   const Object* object = nullptr;
   const Material* material = nullptr;
   Uniforms uniforms;
-  std::vector<vec4> p_clip;          // gl_Position, one per vertex
-  std::vector<Varyings> varyings;    // one per vertex
+  std::vector<vec4> p_clip;        // gl_Position, one per vertex
+  std::vector<Varyings> varyings;  // one per vertex
   // One per vertex, world space, plus one padding element at the end: Embree reads vertex
   // buffers 16 bytes at a time, so the last vec3 must be followed by readable memory.
   std::vector<vec3> p_world;

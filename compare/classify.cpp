@@ -16,28 +16,34 @@ namespace rayster::compare {
 PixelClass class_of(Detail d) {
   switch (d) {
     case Detail::BothBackground:
-    case Detail::SameTriangle: return PixelClass::Agree;
+    case Detail::SameTriangle:
+      return PixelClass::Agree;
     case Detail::SharedEdge:
     case Detail::SharedVertex:
-    case Detail::NearbyTriangle: return PixelClass::EdgeTie;
-    case Detail::Crossing: return PixelClass::CrossingTie;
+    case Detail::NearbyTriangle:
+      return PixelClass::EdgeTie;
+    case Detail::Crossing:
+      return PixelClass::CrossingTie;
     case Detail::SilhouetteA:
     case Detail::SilhouetteB:
     case Detail::SilhouetteOverA:
-    case Detail::SilhouetteOverB: return PixelClass::SilhouetteTie;
-    case Detail::ShadingTie: return PixelClass::ShadingTie;
-    default: return PixelClass::Mismatch;
+    case Detail::SilhouetteOverB:
+      return PixelClass::SilhouetteTie;
+    case Detail::ShadingTie:
+      return PixelClass::ShadingTie;
+    default:
+      return PixelClass::Mismatch;
   }
 }
 
 std::string_view name(PixelClass c) {
-  constexpr std::string_view names[kClassCount] = {"agree", "edge tie", "crossing tie",
+  constexpr std::string_view names[kClassCount] = {"agree",          "edge tie",    "crossing tie",
                                                    "silhouette tie", "shading tie", "mismatch"};
   return names[std::size_t(c)];
 }
 
 std::string_view key(PixelClass c) {
-  constexpr std::string_view keys[kClassCount] = {"agree", "edge_tie", "crossing_tie",
+  constexpr std::string_view keys[kClassCount] = {"agree",          "edge_tie",    "crossing_tie",
                                                   "silhouette_tie", "shading_tie", "mismatch"};
   return keys[std::size_t(c)];
 }
@@ -67,12 +73,12 @@ std::string_view name(Detail d) {
 
 std::string_view key(Detail d) {
   constexpr std::string_view keys[kDetailCount] = {
-      "both_background", "same_triangle",     "shared_edge",       "shared_vertex",
-      "nearby_triangle", "crossing",          "silhouette_a",      "silhouette_b",
-      "silhouette_over_a", "silhouette_over_b", "shading_tie",     "other_object",
-      "other_triangle",
-      "depth",           "coverage_a",        "coverage_b",        "crack_a",
-      "crack_b"};
+      "both_background",   "same_triangle",   "shared_edge",
+      "shared_vertex",     "nearby_triangle", "crossing",
+      "silhouette_a",      "silhouette_b",    "silhouette_over_a",
+      "silhouette_over_b", "shading_tie",     "other_object",
+      "other_triangle",    "depth",           "coverage_a",
+      "coverage_b",        "crack_a",         "crack_b"};
   return keys[std::size_t(d)];
 }
 
@@ -87,7 +93,8 @@ void Classification::reclassify(std::size_t i, Detail d) {
 
 bool depths_equal(double da, double db, const Tolerances& tol, double gradient) {
   if (!std::isfinite(da) || !std::isfinite(db)) return false;
-  return std::fabs(da - db) <= tol.depth_abs + tol.depth_rel * std::max(da, db) + tol.depth_px * gradient;
+  return std::fabs(da - db) <=
+         tol.depth_abs + tol.depth_rel * std::max(da, db) + tol.depth_px * gradient;
 }
 
 namespace {
@@ -98,7 +105,9 @@ struct Side {
   bool hit() const { return object >= 0; }  // -1 (kBackground); any negative counts as none
 };
 
-Side side(const Framebuffer& fb, std::size_t i) { return {fb.object_id[i], fb.prim_id[i], fb.z[i]}; }
+Side side(const Framebuffer& fb, std::size_t i) {
+  return {fb.object_id[i], fb.prim_id[i], fb.z[i]};
+}
 
 // Image-based evidence (no scene): does `fb` show the surface (object, prim) -- or, with
 // object < 0, the background -- within one pixel of (x, y)?
@@ -125,7 +134,8 @@ double image_gradient(const Framebuffer& fb, int x, int y) {
     const int nx = x + s[0], ny = y + s[1];
     if (nx < 0 || ny < 0 || nx >= fb.width || ny >= fb.height) continue;
     const std::size_t j = fb.index(nx, ny);
-    if (fb.object_id[j] == fb.object_id[i] && fb.prim_id[j] == fb.prim_id[i] && std::isfinite(fb.z[j]))
+    if (fb.object_id[j] == fb.object_id[i] && fb.prim_id[j] == fb.prim_id[i] &&
+        std::isfinite(fb.z[j]))
       g = std::max(g, double(std::fabs(fb.z[j] - fb.z[i])));
   }
   return g;
@@ -163,16 +173,20 @@ class Classifier {
     if (g_ && ((sa.hit() && !g_->contains(sa.object, sa.prim)) ||
                (sb.hit() && !g_->contains(sb.object, sb.prim)))) {
       unknown_.store(i + 1);  // reported after the loop
-      return sa.hit() && sb.hit() ? Detail::OtherObject : (sa.hit() ? Detail::CoverageA : Detail::CoverageB);
+      return sa.hit() && sb.hit() ? Detail::OtherObject
+                                  : (sa.hit() ? Detail::CoverageA : Detail::CoverageB);
     }
     if (sa.hit() && sb.hit()) return both_hit(x, y, sa, sb, distance);
     const bool in_a = sa.hit();
     const Side& s = in_a ? sa : sb;
     if (g_) {
       switch (edge_at(x, y, s, distance)) {
-        case Edge::Outline: return in_a ? Detail::SilhouetteA : Detail::SilhouetteB;
-        case Edge::Inner: return in_a ? Detail::CrackInB : Detail::CrackInA;
-        case Edge::None: break;
+        case Edge::Outline:
+          return in_a ? Detail::SilhouetteA : Detail::SilhouetteB;
+        case Edge::Inner:
+          return in_a ? Detail::CrackInB : Detail::CrackInA;
+        case Edge::None:
+          break;
       }
       return in_a ? Detail::CoverageA : Detail::CoverageB;
     }
@@ -248,14 +262,16 @@ class Classifier {
 
   Detail both_hit(int x, int y, const Side& sa, const Side& sb, float& distance) const {
     const bool equal = equal_depths(x, y, sa, sb);
-    if (sa.object == sb.object && sa.prim == sb.prim) return equal ? Detail::SameTriangle : Detail::Depth;
+    if (sa.object == sb.object && sa.prim == sb.prim)
+      return equal ? Detail::SameTriangle : Detail::Depth;
     const Detail mismatch = sa.object == sb.object ? Detail::OtherTriangle : Detail::OtherObject;
     const bool a_nearer = sa.depth <= sb.depth;
     const Side& near = a_nearer ? sa : sb;
     const Detail over = a_nearer ? Detail::SilhouetteOverA : Detail::SilhouetteOverB;
     if (!g_) {
       // No scene: each image shows the other's triangle within one pixel.
-      const bool nearby = shows_nearby(a_, x, y, sb.object, sb.prim) && shows_nearby(b_, x, y, sa.object, sa.prim);
+      const bool nearby =
+          shows_nearby(a_, x, y, sb.object, sb.prim) && shows_nearby(b_, x, y, sa.object, sa.prim);
       if (!nearby) return mismatch;
       if (equal) return sa.object == sb.object ? Detail::NearbyTriangle : Detail::Crossing;
       return over;
@@ -263,8 +279,10 @@ class Classifier {
     if (equal && sa.object == sb.object) {
       const SharedCorners s = g_->shared_corners(sa.object, sa.prim, sb.prim);
       if (s.count > 0) {
-        const double d = s.count >= 3 ? 0.0
-                                      : distance_to_boundary(centre(x, y), g_->shared_feature(sa.object, sa.prim, s));
+        const double d =
+            s.count >= 3
+                ? 0.0
+                : distance_to_boundary(centre(x, y), g_->shared_feature(sa.object, sa.prim, s));
         distance = float(d);
         if (d <= tol_.edge_tie_px) return s.count >= 2 ? Detail::SharedEdge : Detail::SharedVertex;
       }
@@ -281,9 +299,14 @@ class Classifier {
     // sees what lies behind.
     float d = -1.0f;
     switch (edge_at(x, y, near, d)) {
-      case Edge::Outline: distance = d; return over;
-      case Edge::Inner: distance = d; return a_nearer ? Detail::CrackInB : Detail::CrackInA;
-      case Edge::None: break;
+      case Edge::Outline:
+        distance = d;
+        return over;
+      case Edge::Inner:
+        distance = d;
+        return a_nearer ? Detail::CrackInB : Detail::CrackInA;
+      case Edge::None:
+        break;
     }
     return mismatch;
   }
@@ -300,8 +323,9 @@ class Classifier {
 Classification classify(const Framebuffer& a, const Framebuffer& b, const SceneGeometry* geometry,
                         const Tolerances& tol, int threads) {
   if (a.width != b.width || a.height != b.height)
-    throw InputError("", "", fmt::format("the two AOV sets differ in size: {}x{} and {}x{}",
-                                         a.width, a.height, b.width, b.height));
+    throw InputError("", "",
+                     fmt::format("the two AOV sets differ in size: {}x{} and {}x{}", a.width,
+                                 a.height, b.width, b.height));
   Classification c;
   c.width = a.width;
   c.height = a.height;
@@ -322,7 +346,8 @@ Classification classify(const Framebuffer& a, const Framebuffer& b, const SceneG
       const std::int32_t oa = a.object_id[i], pa = a.prim_id[i];
       // The common case first, without a call: the same triangle (or background) in both,
       // depths well inside the tolerance (under a quarter of its relative and absolute terms).
-      if (oa == b.object_id[i] && pa == b.prim_id[i] && (!geometry || oa < 0 || geometry->contains(oa, pa))) {
+      if (oa == b.object_id[i] && pa == b.prim_id[i] &&
+          (!geometry || oa < 0 || geometry->contains(oa, pa))) {
         if (oa < 0) {
           c.detail[i] = Detail::BothBackground;
           c.distance_px[i] = -1.0f;
@@ -340,7 +365,8 @@ Classification classify(const Framebuffer& a, const Framebuffer& b, const SceneG
           ++acc.counts[std::size_t(Detail::SameTriangle)];
           ++acc.covered;
           acc.max_depth_rel = std::max(acc.max_depth_rel, rel);
-          acc.max_depth_usage = std::max(acc.max_depth_usage, double(diff) / (tol.depth_abs + tol.depth_rel * m));
+          acc.max_depth_usage =
+              std::max(acc.max_depth_usage, double(diff) / (tol.depth_abs + tol.depth_rel * m));
           continue;
         }
       }
@@ -380,7 +406,8 @@ Classification classify(const Framebuffer& a, const Framebuffer& b, const SceneG
                                  a.object_id[i], a.prim_id[i], b.object_id[i], b.prim_id[i]));
   }
   c.detail_counts = total.counts;
-  for (int k = 0; k < kDetailCount; ++k) c.class_counts[std::size_t(class_of(Detail(k)))] += total.counts[k];
+  for (int k = 0; k < kDetailCount; ++k)
+    c.class_counts[std::size_t(class_of(Detail(k)))] += total.counts[k];
   c.covered = total.covered;
   c.max_depth_rel_agree = total.max_depth_rel;
   c.max_depth_usage = total.max_depth_usage;

@@ -37,7 +37,12 @@
 namespace rayster::compare {
 
 enum class PixelClass : std::uint8_t {
-  Agree, EdgeTie, CrossingTie, SilhouetteTie, ShadingTie, Mismatch
+  Agree,
+  EdgeTie,
+  CrossingTie,
+  SilhouetteTie,
+  ShadingTie,
+  Mismatch
 };
 inline constexpr int kClassCount = 6;
 
@@ -72,8 +77,8 @@ std::string_view key(Detail d);       // "same_triangle", "shared_edge", ...
 
 struct Classification {
   int width = 0, height = 0;
-  bool geometry_checked = false;    // a scene was given: ties checked against its triangles
-  std::vector<Detail> detail;       // per pixel, row by row from the top
+  bool geometry_checked = false;  // a scene was given: ties checked against its triangles
+  std::vector<Detail> detail;     // per pixel, row by row from the top
   // Per pixel: |d_a - d_b| / max(d_a, d_b) where both have a surface, else -1.
   std::vector<float> depth_rel;
   // Per pixel, for ties and coverage mismatches checked against the scene: the distance in
@@ -82,12 +87,12 @@ struct Classification {
 
   std::array<std::size_t, kDetailCount> detail_counts{};
   std::array<std::size_t, kClassCount> class_counts{};
-  std::size_t covered = 0;             // pixels with a surface in at least one image
-  float max_depth_rel_agree = 0.0f;    // largest depth_rel over SameTriangle pixels
+  std::size_t covered = 0;           // pixels with a surface in at least one image
+  float max_depth_rel_agree = 0.0f;  // largest depth_rel over SameTriangle pixels
   // Largest |d_a - d_b| / (the depth tolerance) over SameTriangle pixels: how much of the
   // tolerance agreement used (an upper bound where the relative test alone passed).
   double max_depth_usage = 0.0;
-  double max_tie_distance_px = 0.0;    // largest distance_px over tie pixels
+  double max_tie_distance_px = 0.0;  // largest distance_px over tie pixels
 
   // Moves pixel i to another detail, keeping the counts right.
   void reclassify(std::size_t i, Detail d);

@@ -23,7 +23,9 @@ OIIO::ImageBuf color_view(const Framebuffer& fb) {
 
 namespace {
 
-bool finite(vec4 c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }
+bool finite(vec4 c) {
+  return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
+}
 
 }  // namespace
 
@@ -95,7 +97,8 @@ ColorDifference color_difference(const Framebuffer& a, const Framebuffer& b,
   }
   // Only the agreeing pixels can differ: the mean is over them.
   s.rms = std::sqrt(sum2 / (3.0 * double(s.pixels)));
-  s.psnr_db = s.rms > 0.0 ? 20.0 * std::log10(1.0 / s.rms) : std::numeric_limits<double>::infinity();
+  s.psnr_db =
+      s.rms > 0.0 ? 20.0 * std::log10(1.0 / s.rms) : std::numeric_limits<double>::infinity();
   return out;
 }
 

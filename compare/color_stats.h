@@ -13,9 +13,9 @@
 // draws is ImageBufAlgo::absdiff and maxchan of the same pair.
 #pragma once
 
-#include <cstddef>
-
 #include <OpenImageIO/imagebuf.h>
+
+#include <cstddef>
 
 #include "common/framebuffer.h"
 #include "common/math.h"
@@ -25,13 +25,13 @@
 namespace rayster::compare {
 
 struct ColorStats {
-  std::size_t pixels = 0;     // agreeing surface pixels compared
-  double max = 0.0;           // largest |a - b| of any channel (R, G, B; colours in [0, 1])
-  double rms = 0.0;           // root mean square over those pixels and the three channels
-  double psnr_db = 0.0;       // 20 log10(1 / rms); infinite for identical colours
-  ivec2 max_at{-1, -1};       // where `max` is
-  std::size_t over_bound = 0; // pixels with a channel above Tolerances::max_color_diff
-  std::size_t nonfinite = 0;  // agreeing pixels with a NaN or infinite colour (a failure)
+  std::size_t pixels = 0;      // agreeing surface pixels compared
+  double max = 0.0;            // largest |a - b| of any channel (R, G, B; colours in [0, 1])
+  double rms = 0.0;            // root mean square over those pixels and the three channels
+  double psnr_db = 0.0;        // 20 log10(1 / rms); infinite for identical colours
+  ivec2 max_at{-1, -1};        // where `max` is
+  std::size_t over_bound = 0;  // pixels with a channel above Tolerances::max_color_diff
+  std::size_t nonfinite = 0;   // agreeing pixels with a NaN or infinite colour (a failure)
 };
 
 // Wraps a framebuffer's colours (RGBA float, no copy) as an ImageBuf; read-only use.

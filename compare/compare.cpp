@@ -26,7 +26,8 @@ Check fraction_check(std::string name, std::size_t count, std::size_t covered, d
   const double f = covered ? double(count) / double(covered) : 0.0;
   const double allowed = std::max(double(tol.min_ties), fraction * double(covered));
   return {std::move(name),
-          fmt::format("<= {:g}% of covered pixels (at least {} pixels allowed)", fraction * 100.0, tol.min_ties),
+          fmt::format("<= {:g}% of covered pixels (at least {} pixels allowed)", fraction * 100.0,
+                      tol.min_ties),
           f, fraction, double(count) <= allowed};
 }
 
@@ -35,10 +36,14 @@ std::size_t mismatch_kind_count(const Classification& c, Expected e) {
     case Expected::Coverage:
       return c.count(Detail::CoverageA) + c.count(Detail::CoverageB) + c.count(Detail::CrackInA) +
              c.count(Detail::CrackInB);
-    case Expected::OtherObject: return c.count(Detail::OtherObject);
-    case Expected::OtherTriangle: return c.count(Detail::OtherTriangle);
-    case Expected::Depth: return c.count(Detail::Depth);
-    case Expected::Shading: return 0;
+    case Expected::OtherObject:
+      return c.count(Detail::OtherObject);
+    case Expected::OtherTriangle:
+      return c.count(Detail::OtherTriangle);
+    case Expected::Depth:
+      return c.count(Detail::Depth);
+    case Expected::Shading:
+      return 0;
   }
   return 0;
 }
@@ -57,10 +62,10 @@ MutationOutcome judge_mutation(const Mutation& m, const CompareResult& r, const 
   });
   if (m.expected == Expected::Shading) {
     out.detected = !r.agree && color_failed;
-    out.observed = fmt::format("colour difference over agreeing pixels max {:.4g} (bound {:.4g}); "
-                               "mismatches: {}",
-                               r.color.stats.max, tol.max_color_diff,
-                               kinds.empty() ? "none" : kinds);
+    out.observed = fmt::format(
+        "colour difference over agreeing pixels max {:.4g} (bound {:.4g}); "
+        "mismatches: {}",
+        r.color.stats.max, tol.max_color_diff, kinds.empty() ? "none" : kinds);
   } else {
     const std::size_t n = mismatch_kind_count(c, m.expected);
     out.detected = !r.agree && n > 0;
@@ -111,9 +116,12 @@ std::vector<WorstPixel> worst_pixels(const Classification& c, const ColorDiffere
       const Detail detail = c.detail[i];
       const PixelClass k = class_of(detail);
       std::string why;
-      if (k == PixelClass::Mismatch) why = fmt::format("mismatch: {}", name(detail));
-      else if (k != PixelClass::Agree) why = fmt::format("{}: {}", name(k), name(detail));
-      else why = fmt::format("colour difference {:.4g}", group[j].first);
+      if (k == PixelClass::Mismatch)
+        why = fmt::format("mismatch: {}", name(detail));
+      else if (k != PixelClass::Agree)
+        why = fmt::format("{}: {}", name(k), name(detail));
+      else
+        why = fmt::format("colour difference {:.4g}", group[j].first);
       out.push_back({p, detail, why, group[j].first});
       ++taken;
     }
@@ -131,10 +139,10 @@ CompareResult run_compare(const CompareInput& in, const Tolerances& tol) {
   std::unique_ptr<SceneGeometry> geometry;
   if (in.geometry) {
     if (in.geometry->width() != in.a.fb->width || in.geometry->height() != in.a.fb->height)
-      throw InputError("", "--scene",
-                       fmt::format("the scene's image is {}x{} but the AOVs are {}x{}",
-                                   in.geometry->width(), in.geometry->height(), in.a.fb->width,
-                                   in.a.fb->height));
+      throw InputError(
+          "", "--scene",
+          fmt::format("the scene's image is {}x{} but the AOVs are {}x{}", in.geometry->width(),
+                      in.geometry->height(), in.a.fb->width, in.a.fb->height));
     geometry = std::make_unique<SceneGeometry>(*in.geometry, tol.position_rel);
   }
   r.classes = classify(*in.a.fb, *in.b.fb, geometry.get(), tol, in.threads);
@@ -147,7 +155,8 @@ CompareResult run_compare(const CompareInput& in, const Tolerances& tol) {
     // Pixels over the bound whose two hits are the same point are shading ties; the
     // statistics are then taken without them.
     add_per_pixel(r.color, *in.a.fb, in.threads);
-    if (find_shading_ties(r.classes, r.color, *in.a.frame, *in.a.hits, *in.b.frame, *in.b.hits, tol) > 0)
+    if (find_shading_ties(r.classes, r.color, *in.a.frame, *in.a.hits, *in.b.frame, *in.b.hits,
+                          tol) > 0)
       r.color = color_difference(*in.a.fb, *in.b.fb, r.classes, tol, in.threads);
   }
   r.color_ms = ms_since(t0);
@@ -160,8 +169,8 @@ CompareResult run_compare(const CompareInput& in, const Tolerances& tol) {
 
   if (have_hits) {
     t0 = std::chrono::steady_clock::now();
-    r.terms = term_differences(*in.a.frame, *in.a.hits, *in.b.frame, *in.b.hits, r.classes,
-                               in.threads);
+    r.terms =
+        term_differences(*in.a.frame, *in.a.hits, *in.b.frame, *in.b.hits, r.classes, in.threads);
     r.terms_ms = ms_since(t0);
   }
 
@@ -180,13 +189,16 @@ CompareResult run_compare(const CompareInput& in, const Tolerances& tol) {
   r.checks.push_back(fraction_check("shading ties", c.count(PixelClass::ShadingTie), c.covered,
                                     tol.max_shading_tie_fraction, tol));
   const ColorStats& s = r.color.stats;
-  r.checks.push_back({"colour max", fmt::format("<= {:.4g} ({:g}/255) per channel", tol.max_color_diff,
-                                                tol.max_color_diff * 255.0f),
+  r.checks.push_back({"colour max",
+                      fmt::format("<= {:.4g} ({:g}/255) per channel", tol.max_color_diff,
+                                  tol.max_color_diff * 255.0f),
                       s.max, tol.max_color_diff, s.max <= tol.max_color_diff && s.nonfinite == 0});
-  r.checks.push_back({"colour RMS", fmt::format("<= {:.4g} ({:g}/255)", tol.max_color_rms,
-                                                tol.max_color_rms * 255.0f),
-                      s.rms, tol.max_color_rms, s.rms <= tol.max_color_rms});
-  r.checks.push_back({"non-finite colours", "= 0 pixels", double(s.nonfinite), 0.0, s.nonfinite == 0});
+  r.checks.push_back(
+      {"colour RMS",
+       fmt::format("<= {:.4g} ({:g}/255)", tol.max_color_rms, tol.max_color_rms * 255.0f), s.rms,
+       tol.max_color_rms, s.rms <= tol.max_color_rms});
+  r.checks.push_back(
+      {"non-finite colours", "= 0 pixels", double(s.nonfinite), 0.0, s.nonfinite == 0});
   r.agree = std::all_of(r.checks.begin(), r.checks.end(), [](const Check& k) { return k.pass; });
 
   if (in.mutation) r.mutation = judge_mutation(*in.mutation, r, tol);

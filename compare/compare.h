@@ -35,15 +35,15 @@ struct AovSet {
 // A difference between the renderers that is known and documented, by design (a GL pair,
 // gl_differences.h): what it is, why, and how many pixels it accounts for.
 struct KnownDifference {
-  std::string key;    // "vertex_snapping", "flat_provoking_vertex", ...
-  std::string what;   // one sentence for the report
+  std::string key;   // "vertex_snapping", "flat_provoking_vertex", ...
+  std::string what;  // one sentence for the report
   std::size_t pixels = 0;
 };
 
 struct CompareInput {
-  std::string mode;                 // "scene" or "files"
-  std::string scene;                // what the scene is ("" in file mode without --scene)
-  std::string shading = "unknown";  // flat, gouraud, phong (file mode: as given, or unknown)
+  std::string mode;                    // "scene" or "files"
+  std::string scene;                   // what the scene is ("" in file mode without --scene)
+  std::string shading = "unknown";     // flat, gouraud, phong (file mode: as given, or unknown)
   std::string interp = "perspective";  // the rasterizer's interpolation
   AovSet a, b;
   const Frame* geometry = nullptr;     // for the tie classes (scene mode, or --scene)
@@ -79,7 +79,7 @@ struct CompareResult {
   ColorDifference color;
   std::optional<TermDifference> terms;  // scene mode only
   std::vector<Check> checks;
-  bool agree = false;                   // every check passes
+  bool agree = false;  // every check passes
   std::vector<WorstPixel> worst;
   std::optional<MutationOutcome> mutation;
   // Milliseconds: the gate's numbers (classify + color: the "core" of docs/performance.md),

@@ -10,8 +10,12 @@ namespace rayster::compare {
 namespace {
 
 // Signed distances to the two planes the renderers clip against (>= 0 inside).
-double near_distance(const dvec4& p) { return p.z + p.w; }  // z >= -w
-double far_distance(const dvec4& p) { return p.w - p.z; }   // z <= w
+double near_distance(const dvec4& p) {
+  return p.z + p.w;
+}  // z >= -w
+double far_distance(const dvec4& p) {
+  return p.w - p.z;
+}  // z <= w
 
 struct Labelled {
   dvec4 p;
@@ -269,14 +273,16 @@ ImagePolygon SceneGeometry::triangle(int object, int prim) const {
 double SceneGeometry::depth_gradient(int object, int prim, dvec2 p) const {
   const ShadedObject& o = frame_->objects[std::size_t(object)];
   const uvec3& tri = o.indices(std::size_t(prim));
-  const glm::dvec3 e0(o.varyings[tri[0]].p_eye), e1(o.varyings[tri[1]].p_eye), e2(o.varyings[tri[2]].p_eye);
+  const glm::dvec3 e0(o.varyings[tri[0]].p_eye), e1(o.varyings[tri[1]].p_eye),
+      e2(o.varyings[tri[2]].p_eye);
   const glm::dvec3 n = glm::cross(e1 - e0, e2 - e0);
   const Camera& camera = frame_->camera;
   const mat4& P = camera.projection();
   // The eye-space ray through image point q, scaled so that its parameter is the eye depth
   // (Camera::ray's construction, in double); the plane n.(p - e0) = 0 meets it at t.
   auto depth = [&](dvec2 q) {
-    const double x_ndc = q.x / camera.width() * 2.0 - 1.0, y_ndc = 1.0 - q.y / camera.height() * 2.0;
+    const double x_ndc = q.x / camera.width() * 2.0 - 1.0,
+                 y_ndc = 1.0 - q.y / camera.height() * 2.0;
     const glm::dvec3 dir((x_ndc + P[2][0]) / P[0][0], (y_ndc + P[2][1]) / P[1][1], -1.0);
     const double den = glm::dot(n, dir);
     return den != 0.0 ? glm::dot(n, e0) / den : kFar;

@@ -12,13 +12,12 @@
 
 #include <array>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <span>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "common/camera.h"
 #include "common/frame.h"
@@ -57,8 +56,8 @@ bool inside(dvec2 p, const ImagePolygon& polygon);
 
 // Which corners (0, 1, 2) of triangle p coincide with corners of triangle q.
 struct SharedCorners {
-  int count = 0;                // 0: not adjacent; 1: a vertex; 2: an edge; 3: the same corners
-  std::array<int, 3> of_p{};    // corners of p, in p's order
+  int count = 0;              // 0: not adjacent; 1: a vertex; 2: an edge; 3: the same corners
+  std::array<int, 3> of_p{};  // corners of p, in p's order
 };
 
 class SceneGeometry {

@@ -23,14 +23,14 @@ namespace rayster::compare {
 
 struct GlAgreement {
   std::size_t pixels = 0;
-  std::size_t same_id = 0;         // same (objectID, primID) or background in both
-  std::size_t interior = 0;        // surface pixels whose 3x3 neighbourhood is one triangle in both
-  std::size_t within_1 = 0;        // interior pixels with colour difference <= 1/255
-  std::size_t within_2 = 0;        // ... <= 2/255
-  float max_color_diff = 0.0f;     // over the interior pixels
-  ivec2 worst{-1, -1};             // where
-  float max_depth_rel = 0.0f;      // largest |d_a - d_b| / max(d_a, d_b) over interior pixels
-  float max_normal_diff = 0.0f;    // largest |N_a - N_b| component over interior pixels
+  std::size_t same_id = 0;       // same (objectID, primID) or background in both
+  std::size_t interior = 0;      // surface pixels whose 3x3 neighbourhood is one triangle in both
+  std::size_t within_1 = 0;      // interior pixels with colour difference <= 1/255
+  std::size_t within_2 = 0;      // ... <= 2/255
+  float max_color_diff = 0.0f;   // over the interior pixels
+  ivec2 worst{-1, -1};           // where
+  float max_depth_rel = 0.0f;    // largest |d_a - d_b| / max(d_a, d_b) over interior pixels
+  float max_normal_diff = 0.0f;  // largest |N_a - N_b| component over interior pixels
 
   double id_fraction() const { return pixels ? double(same_id) / double(pixels) : 1.0; }
   double within_1_fraction() const { return interior ? double(within_1) / double(interior) : 1.0; }

@@ -28,15 +28,19 @@ const std::string& font() {
   return f;
 }
 
-constexpr vec3 kPanel{0.08f, 0.08f, 0.09f};      // background of bands and canvases
+constexpr vec3 kPanel{0.08f, 0.08f, 0.09f};  // background of bands and canvases
 constexpr vec3 kText{0.92f, 0.92f, 0.92f};
-constexpr vec3 kBackgroundGrey{0.13f, 0.13f, 0.15f};  // not compared: background in both
-constexpr vec3 kNotComparedGrey{0.55f, 0.55f, 0.55f}; // not compared: a tie or a mismatch
+constexpr vec3 kBackgroundGrey{0.13f, 0.13f, 0.15f};   // not compared: background in both
+constexpr vec3 kNotComparedGrey{0.55f, 0.55f, 0.55f};  // not compared: a tie or a mismatch
 constexpr float kDim = 0.3f;                           // the render under the classes
 
-ROI rgb_roi(int w, int h) { return ROI(0, w, 0, h, 0, 1, 0, 3); }
+ROI rgb_roi(int w, int h) {
+  return ROI(0, w, 0, h, 0, 1, 0, 3);
+}
 
-ImageBuf canvas(int w, int h, vec3 c) { return IBA::fill({c.x, c.y, c.z}, rgb_roi(w, h)); }
+ImageBuf canvas(int w, int h, vec3 c) {
+  return IBA::fill({c.x, c.y, c.z}, rgb_roi(w, h));
+}
 
 void text(ImageBuf& dst, int x, int y, std::string_view s, int size, vec3 c = kText,
           IBA::TextAlignX ax = IBA::TextAlignX::Left) {
@@ -77,7 +81,8 @@ int lines_width(const std::vector<std::string>& lines, int f) {
 // Lines of text as a band `width` wide (wider if a line needs it).
 ImageBuf text_band(const std::vector<std::string>& lines, int width, int f) {
   const int line = f + f / 3, m = f / 2;
-  ImageBuf band = canvas(std::max(width, lines_width(lines, f)), 2 * m + line * int(lines.size()) - f / 3, kPanel);
+  ImageBuf band = canvas(std::max(width, lines_width(lines, f)),
+                         2 * m + line * int(lines.size()) - f / 3, kPanel);
   for (std::size_t i = 0; i < lines.size(); ++i) text(band, m, m + line * int(i), lines[i], f);
   return band;
 }
@@ -100,7 +105,8 @@ ImageBuf color_bar(int width, std::string_view map, const std::vector<Tick>& tic
   paste(band, m, y_bar, IBA::color_map(ramp, 0, map));
   for (const Tick& t : ticks) {
     const int x = m + int(std::lround(t.at * float(bw - 1)));
-    IBA::render_line(band, x, y_bar + bar_h, x, y_bar + bar_h + tick_h, {kText.x, kText.y, kText.z});
+    IBA::render_line(band, x, y_bar + bar_h, x, y_bar + bar_h + tick_h,
+                     {kText.x, kText.y, kText.z});
     const auto align = t.at <= 0.0f   ? IBA::TextAlignX::Left
                        : t.at >= 1.0f ? IBA::TextAlignX::Right
                                       : IBA::TextAlignX::Center;
@@ -118,7 +124,9 @@ ImageBuf color_bar(int width, std::string_view map, const std::vector<Tick>& tic
 }
 
 // "1.2e-06 (0.0003/255)"
-std::string with_levels(double v) { return fmt::format("{:.3g} ({:.3g}/255)", v, v * 255.0); }
+std::string with_levels(double v) {
+  return fmt::format("{:.3g} ({:.3g}/255)", v, v * 255.0);
+}
 
 // Paints the pixels that were not compared (not SameTriangle) grey.
 void grey_out(ImageBuf& rgb, const Classification& classes) {
@@ -133,35 +141,56 @@ void grey_out(ImageBuf& rgb, const Classification& classes) {
   }
 }
 
-int band_width(int image_width, int f) { return std::max(image_width, 36 * f); }
+int band_width(int image_width, int f) {
+  return std::max(image_width, 36 * f);
+}
 
 }  // namespace
 
 vec3 detail_color(Detail d) {
   switch (d) {
     case Detail::BothBackground:
-    case Detail::SameTriangle: return vec3(kDim);
-    case Detail::SharedEdge: return {1.0f, 0.85f, 0.0f};     // yellow
-    case Detail::SharedVertex: return {0.75f, 0.9f, 0.1f};   // yellow-green
-    case Detail::NearbyTriangle: return {1.0f, 0.7f, 0.3f};  // light orange
-    case Detail::Crossing: return {1.0f, 0.55f, 0.85f};      // pink
-    case Detail::SilhouetteA: return {0.0f, 0.85f, 1.0f};    // cyan
-    case Detail::SilhouetteB: return {0.3f, 0.55f, 1.0f};    // blue
-    case Detail::SilhouetteOverA: return {0.45f, 1.0f, 0.85f};  // aquamarine
-    case Detail::SilhouetteOverB: return {0.6f, 0.6f, 1.0f};    // lavender
-    case Detail::ShadingTie: return {0.85f, 0.7f, 0.45f};       // tan
-    case Detail::OtherObject: return {1.0f, 0.1f, 0.1f};     // red
-    case Detail::OtherTriangle: return {0.85f, 0.2f, 1.0f};  // magenta
-    case Detail::Depth: return {1.0f, 0.5f, 0.0f};           // orange
-    case Detail::CoverageA: return {1.0f, 1.0f, 1.0f};       // white
-    case Detail::CoverageB: return {0.2f, 1.0f, 0.3f};       // green
-    case Detail::CrackInA: return {0.55f, 0.0f, 0.0f};       // dark red
-    case Detail::CrackInB: return {0.0f, 0.45f, 0.1f};       // dark green
+    case Detail::SameTriangle:
+      return vec3(kDim);
+    case Detail::SharedEdge:
+      return {1.0f, 0.85f, 0.0f};  // yellow
+    case Detail::SharedVertex:
+      return {0.75f, 0.9f, 0.1f};  // yellow-green
+    case Detail::NearbyTriangle:
+      return {1.0f, 0.7f, 0.3f};  // light orange
+    case Detail::Crossing:
+      return {1.0f, 0.55f, 0.85f};  // pink
+    case Detail::SilhouetteA:
+      return {0.0f, 0.85f, 1.0f};  // cyan
+    case Detail::SilhouetteB:
+      return {0.3f, 0.55f, 1.0f};  // blue
+    case Detail::SilhouetteOverA:
+      return {0.45f, 1.0f, 0.85f};  // aquamarine
+    case Detail::SilhouetteOverB:
+      return {0.6f, 0.6f, 1.0f};  // lavender
+    case Detail::ShadingTie:
+      return {0.85f, 0.7f, 0.45f};  // tan
+    case Detail::OtherObject:
+      return {1.0f, 0.1f, 0.1f};  // red
+    case Detail::OtherTriangle:
+      return {0.85f, 0.2f, 1.0f};  // magenta
+    case Detail::Depth:
+      return {1.0f, 0.5f, 0.0f};  // orange
+    case Detail::CoverageA:
+      return {1.0f, 1.0f, 1.0f};  // white
+    case Detail::CoverageB:
+      return {0.2f, 1.0f, 0.3f};  // green
+    case Detail::CrackInA:
+      return {0.55f, 0.0f, 0.0f};  // dark red
+    case Detail::CrackInB:
+      return {0.0f, 0.45f, 0.1f};  // dark green
   }
   return vec3(1.0f);
 }
 
-int font_size_for(int image_height) { return std::clamp(image_height / 22, 12, 20); }
+int font_size_for(int image_height) {
+  return std::clamp(image_height / 22, 12, 20);
+}
 
 ImageBuf render_image(const Framebuffer& fb) {
   ImageBuf rgb = IBA::channels(color_view(fb), 3, {0, 1, 2});
@@ -220,7 +249,8 @@ ImageBuf with_class_legend(const ImageBuf& layer, const Classification& classes,
     const PixelClass c = class_of(d);
     if (c == PixelClass::Agree) continue;
     if (classes.count(d) == 0) continue;  // only what is in the image; report.html lists all
-    entries.push_back({detail_color(d), fmt::format("{}: {}: {}", name(c), name(d), classes.count(d))});
+    entries.push_back(
+        {detail_color(d), fmt::format("{}: {}: {}", name(c), name(d), classes.count(d))});
   }
   if (entries.size() == 1) entries.push_back({vec3(kDim), "nothing else: every pixel agrees"});
   const int width = band_width(layer.spec().width, f);
@@ -259,10 +289,14 @@ namespace {
 
 std::vector<Tick> heat_ticks(const HeatScale& s) {
   if (s.linear())
-    return {{0.0f, "0"}, {0.5f, fmt::format("{:.3g}", s.linear_full / 2)}, {1.0f, with_levels(s.linear_full)}};
+    return {{0.0f, "0"},
+            {0.5f, fmt::format("{:.3g}", s.linear_full / 2)},
+            {1.0f, with_levels(s.linear_full)}};
   std::vector<Tick> ticks;
-  const int lo = int(std::lround(std::log10(s.log_low))), hi = int(std::lround(std::log10(s.log_high)));
-  for (int e = lo; e <= hi; e += 2) ticks.push_back({s.position(std::pow(10.0, e)), e == 0 ? "1" : fmt::format("1e{}", e)});
+  const int lo = int(std::lround(std::log10(s.log_low))),
+            hi = int(std::lround(std::log10(s.log_high)));
+  for (int e = lo; e <= hi; e += 2)
+    ticks.push_back({s.position(std::pow(10.0, e)), e == 0 ? "1" : fmt::format("1e{}", e)});
   ticks.front().label = fmt::format("<= 1e{}", lo);
   return ticks;
 }
@@ -288,11 +322,12 @@ ImageBuf color_difference_map(const ColorDifference& diff, const Classification&
   const ImageBuf layer = heat_layer(diff.per_pixel, 0, scale, classes, "inferno");
   const std::vector<std::string> lines{
       "colour difference: max over R, G, B of |a - b| on agreeing pixels (colours in [0, 1])",
-      fmt::format("max {} at ({}, {});  RMS {:.3g};  PSNR {}", with_levels(s.max), s.max_at.x,
-                  s.max_at.y, s.rms,
-                  std::isfinite(s.psnr_db) ? fmt::format("{:.1f} dB", s.psnr_db) : "inf (identical)"),
-      fmt::format("{}; gate: max <= {}, RMS <= {:.3g}", scale.describe(), with_levels(tol.max_color_diff),
-                  tol.max_color_rms),
+      fmt::format(
+          "max {} at ({}, {});  RMS {:.3g};  PSNR {}", with_levels(s.max), s.max_at.x, s.max_at.y,
+          s.rms,
+          std::isfinite(s.psnr_db) ? fmt::format("{:.1f} dB", s.psnr_db) : "inf (identical)"),
+      fmt::format("{}; gate: max <= {}, RMS <= {:.3g}", scale.describe(),
+                  with_levels(tol.max_color_diff), tol.max_color_rms),
       "grey: not compared (tie or mismatch, see classes.png); dark: background in both"};
   const int width = std::max(layer.spec().width, lines_width(lines, f));
   const ImageBuf title = text_band(lines, width, f);
@@ -342,8 +377,9 @@ ImageBuf depth_difference_map(const Classification& classes, const Tolerances& t
   for (int e = int(kLogLow); e <= 0; e += 3)
     ticks.push_back({depth_position(std::pow(10.0, e)), e == 0 ? "1" : fmt::format("1e{}", e)});
   ticks.front().label = "<= 1e-9";
-  const ImageBuf bar = color_bar(width, "turbo", ticks,
-                                 {{depth_position(tol.depth_rel), fmt::format("tolerance {:.0e}", tol.depth_rel)}}, f);
+  const ImageBuf bar = color_bar(
+      width, "turbo", ticks,
+      {{depth_position(tol.depth_rel), fmt::format("tolerance {:.0e}", tol.depth_rel)}}, f);
   return stack({&layer, &title, &bar});
 }
 
@@ -378,11 +414,13 @@ ImageBuf terms_grid(const TermDifference& terms, const Classification& classes,
     }
   }
   const int cols = 3;
-  const int grid_w = gap + cols * (cell_w + gap), grid_h = gap + int(rows.size()) * (label_h + th + gap);
+  const int grid_w = gap + cols * (cell_w + gap),
+            grid_h = gap + int(rows.size()) * (label_h + th + gap);
   ImageBuf grid = canvas(grid_w, grid_h, kPanel);
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (std::size_t k = 0; k < rows[r].size(); ++k)
-      paste(grid, gap + int(k) * (cell_w + gap), gap + int(r) * (label_h + th + gap), tiles[rows[r][k]]);
+      paste(grid, gap + int(k) * (cell_w + gap), gap + int(r) * (label_h + th + gap),
+            tiles[rows[r][k]]);
   const std::vector<std::string> lines{
       "colour difference per lighting term and light: max over R, G, B of |term_a - term_b|",
       "agreeing pixels; unclamped contributions, before the texture; texture: |texel_a - texel_b|",
@@ -401,7 +439,8 @@ ImageBuf crop_panels(const std::vector<ImageBuf>& panels, const std::vector<std:
   const int w = panels.front().spec().width, h = panels.front().spec().height;
   const int size = 2 * kCropRadius + 1;
   const int cw = std::min(size, w), ch = std::min(size, h);
-  const int x0 = std::clamp(p.x - kCropRadius, 0, w - cw), y0 = std::clamp(p.y - kCropRadius, 0, h - ch);
+  const int x0 = std::clamp(p.x - kCropRadius, 0, w - cw),
+            y0 = std::clamp(p.y - kCropRadius, 0, h - ch);
   const int zw = cw * kCropZoom, zh = ch * kCropZoom;
   std::vector<ImageBuf> zoomed;
   for (const ImageBuf& panel : panels) {
@@ -414,10 +453,9 @@ ImageBuf crop_panels(const std::vector<ImageBuf>& panels, const std::vector<std:
     zoomed.push_back(std::move(z));
   }
   const ImageBuf row = side_by_side(zoomed, labels, f);
-  const ImageBuf head = text_band(
-      {title, fmt::format("pixels {}..{} x {}..{}, each enlarged {}x", x0, x0 + cw - 1, y0, y0 + ch - 1,
-                          kCropZoom)},
-      row.spec().width, f);
+  const ImageBuf head = text_band({title, fmt::format("pixels {}..{} x {}..{}, each enlarged {}x",
+                                                      x0, x0 + cw - 1, y0, y0 + ch - 1, kCropZoom)},
+                                  row.spec().width, f);
   return stack({&head, &row});
 }
 

@@ -11,11 +11,11 @@
 //   crops/*.png     a, b, classes and colour difference around one pixel, enlarged
 #pragma once
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <OpenImageIO/imagebuf.h>
 
 #include "common/framebuffer.h"
 #include "compare/classify.h"

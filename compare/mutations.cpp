@@ -10,11 +10,16 @@ namespace rayster::compare {
 
 std::string_view to_string(Expected e) {
   switch (e) {
-    case Expected::Shading: return "shading";
-    case Expected::Coverage: return "coverage";
-    case Expected::OtherObject: return "other object";
-    case Expected::OtherTriangle: return "other triangle";
-    case Expected::Depth: return "depth";
+    case Expected::Shading:
+      return "shading";
+    case Expected::Coverage:
+      return "coverage";
+    case Expected::OtherObject:
+      return "other object";
+    case Expected::OtherTriangle:
+      return "other triangle";
+    case Expected::Depth:
+      return "depth";
   }
   return "?";
 }
@@ -56,13 +61,16 @@ constexpr std::array<Mutation, 4> kCatalogue{{
 
 }  // namespace
 
-std::span<const Mutation> mutation_catalogue() { return kCatalogue; }
+std::span<const Mutation> mutation_catalogue() {
+  return kCatalogue;
+}
 
 const Mutation& find_mutation(const std::string& name) {
   for (const Mutation& m : kCatalogue)
     if (m.name == name) return m;
   std::string names;
-  for (const Mutation& m : kCatalogue) names += fmt::format("{}{}", names.empty() ? "" : ", ", m.name);
+  for (const Mutation& m : kCatalogue)
+    names += fmt::format("{}{}", names.empty() ? "" : ", ", m.name);
   throw InputError("", "--mutate", fmt::format("unknown mutation \"{}\" (known: {})", name, names));
 }
 

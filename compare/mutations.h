@@ -20,22 +20,22 @@ namespace rayster::compare {
 
 // What compare must report for a mutation to count as caught.
 enum class Expected {
-  Shading,       // the colour difference over agreeing pixels exceeds its bound (visibility fine)
-  Coverage,      // mismatch pixels of kind "coverage": a surface in one image, background in the other
-  OtherObject,   // mismatch pixels of kind "other object in front"
-  OtherTriangle, // mismatch pixels of kind "other triangle in front" (same object)
-  Depth,         // mismatch pixels of kind "depth": same triangle, different eye depth
+  Shading,   // the colour difference over agreeing pixels exceeds its bound (visibility fine)
+  Coverage,  // mismatch pixels of kind "coverage": a surface in one image, background in the other
+  OtherObject,    // mismatch pixels of kind "other object in front"
+  OtherTriangle,  // mismatch pixels of kind "other triangle in front" (same object)
+  Depth,          // mismatch pixels of kind "depth": same triangle, different eye depth
 };
 std::string_view to_string(Expected e);  // "shading", "coverage", ...
 
 struct Mutation {
-  std::string_view name;         // --mutate NAME
-  std::string_view renderer;     // "raycast" or "raster": the one that is changed
-  std::string_view change;       // what is changed, in the lecture's words
-  std::string_view lesson;       // what the maps show, and why
-  Expected expected;             // how compare must classify it
-  std::string_view scene;        // the scene it is demonstrated on (relative to the source tree)
-  std::string_view hook;         // the renderer option it sets
+  std::string_view name;      // --mutate NAME
+  std::string_view renderer;  // "raycast" or "raster": the one that is changed
+  std::string_view change;    // what is changed, in the lecture's words
+  std::string_view lesson;    // what the maps show, and why
+  Expected expected;          // how compare must classify it
+  std::string_view scene;     // the scene it is demonstrated on (relative to the source tree)
+  std::string_view hook;      // the renderer option it sets
 };
 
 // Every mutation, in catalogue order.

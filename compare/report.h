@@ -12,9 +12,8 @@
 // Every file is written atomically (common/image_io.h), report.html last.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "compare/compare.h"
 

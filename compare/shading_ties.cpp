@@ -12,7 +12,8 @@ glm::dvec3 hit_point_eye(const Frame& frame, const Hit& hit) {
   const ShadedObject& o = frame.objects[std::size_t(hit.object)];
   const uvec3& tri = o.indices(std::size_t(hit.prim));
   const double w0 = 1.0 - double(hit.b1) - double(hit.b2);
-  return w0 * glm::dvec3(o.varyings[tri[0]].p_eye) + double(hit.b1) * glm::dvec3(o.varyings[tri[1]].p_eye) +
+  return w0 * glm::dvec3(o.varyings[tri[0]].p_eye) +
+         double(hit.b1) * glm::dvec3(o.varyings[tri[1]].p_eye) +
          double(hit.b2) * glm::dvec3(o.varyings[tri[2]].p_eye);
 }
 

@@ -44,24 +44,30 @@ std::vector<vec3> hit_terms(const Frame& frame, const Hit& hit, bool with_textur
   switch (frame.options.shading) {
     case ShadingMode::Flat: {  // lit once at the centroid with the face normal
       const vec3 centroid = (object.varyings[tri[0]].p_eye + object.varyings[tri[1]].p_eye +
-                             object.varyings[tri[2]].p_eye) / 3.0f;
-      add_terms(out, lighting_terms(*u.material, *u.light_model, u.lights, centroid,
-                                    in.triangle.face_normal), 1.0f);
+                             object.varyings[tri[2]].p_eye) /
+                            3.0f;
+      add_terms(
+          out,
+          lighting_terms(*u.material, *u.light_model, u.lights, centroid, in.triangle.face_normal),
+          1.0f);
       break;
     }
     case ShadingMode::Gouraud: {  // lit at each vertex; the terms blended like the colour
       const float w[3] = {1.0f - hit.b1 - hit.b2, hit.b1, hit.b2};
       for (int k = 0; k < 3; ++k) {
         const Varyings& v = object.varyings[tri[k]];
-        add_terms(out, lighting_terms(*u.material, *u.light_model, u.lights, v.p_eye,
-                                      flip ? -v.n_eye : v.n_eye), w[k]);
+        add_terms(out,
+                  lighting_terms(*u.material, *u.light_model, u.lights, v.p_eye,
+                                 flip ? -v.n_eye : v.n_eye),
+                  w[k]);
       }
       break;
     }
     case ShadingMode::Phong: {  // lit at the fragment with the renormalized normal
       vec3 n = normalize_or_zero(in.varyings.n_eye);
       if (flip) n = -n;
-      add_terms(out, lighting_terms(*u.material, *u.light_model, u.lights, in.varyings.p_eye, n), 1.0f);
+      add_terms(out, lighting_terms(*u.material, *u.light_model, u.lights, in.varyings.p_eye, n),
+                1.0f);
       break;
     }
   }
@@ -73,16 +79,17 @@ std::vector<vec3> hit_terms(const Frame& frame, const Hit& hit, bool with_textur
   return out;
 }
 
-TermDifference term_differences(const Frame& frame_a, const HitBuffer& hits_a,
-                                const Frame& frame_b, const HitBuffer& hits_b,
-                                const Classification& classes, int threads) {
+TermDifference term_differences(const Frame& frame_a, const HitBuffer& hits_a, const Frame& frame_b,
+                                const HitBuffer& hits_b, const Classification& classes,
+                                int threads) {
   const bool texture = scene_has_texture(frame_a);
   TermDifference out;
   out.names = {"emission", "global ambient"};
   out.light = {-1, -1};
   for (std::size_t l = 0; l < frame_a.lights.size(); ++l) {
     const std::string& n = frame_a.scene->lights[l].name;
-    const std::string label = n.empty() ? fmt::format("light {}", l) : fmt::format("light {} ({})", l, n);
+    const std::string label =
+        n.empty() ? fmt::format("light {}", l) : fmt::format("light {} ({})", l, n);
     for (const char* term : {"ambient", "diffuse", "specular"}) {
       out.names.push_back(fmt::format("{} {}", label, term));
       out.light.push_back(int(l));
@@ -114,8 +121,10 @@ TermDifference term_differences(const Frame& frame_a, const HitBuffer& hits_a,
     }
   });
 
-  const OIIO::ImageBufAlgo::PixelStats ps = OIIO::ImageBufAlgo::computePixelStats(out.per_pixel, {}, threads);
-  if (int(ps.max.size()) != channels) throw std::runtime_error("term differences: computePixelStats failed");
+  const OIIO::ImageBufAlgo::PixelStats ps =
+      OIIO::ImageBufAlgo::computePixelStats(out.per_pixel, {}, threads);
+  if (int(ps.max.size()) != channels)
+    throw std::runtime_error("term differences: computePixelStats failed");
   const std::size_t agree = classes.count(Detail::SameTriangle);
   for (int c = 0; c < channels; ++c) {
     out.max.push_back(ps.max[std::size_t(c)]);

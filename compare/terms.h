@@ -16,10 +16,10 @@
 // barycentrics (docs/compare.md, "File mode").
 #pragma once
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <string>
 #include <vector>
-
-#include <OpenImageIO/imagebuf.h>
 
 #include "common/frame.h"
 #include "common/hit.h"
@@ -36,9 +36,9 @@ struct TermDifference {
   std::vector<double> rms;         // per term, over the agreeing surface pixels
 };
 
-TermDifference term_differences(const Frame& frame_a, const HitBuffer& hits_a,
-                                const Frame& frame_b, const HitBuffer& hits_b,
-                                const Classification& classes, int threads = 0);
+TermDifference term_differences(const Frame& frame_a, const HitBuffer& hits_a, const Frame& frame_b,
+                                const HitBuffer& hits_b, const Classification& classes,
+                                int threads = 0);
 
 // The terms of one hit, in TermDifference's channel order, RGB each (for tests and
 // --explain-like checks): emission, global ambient, per light (ambient, diffuse, specular),

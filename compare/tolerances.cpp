@@ -29,19 +29,31 @@ std::string to_string(const Tolerances& t) {
   };
   line("depth_rel", fmt::format("{:g}", t.depth_rel), "eye depths equal within this fraction ...");
   line("depth_abs", fmt::format("{:g}", t.depth_abs), "... plus this (scene units)");
-  line("depth_px", fmt::format("{:g}", t.depth_px), "... plus the surface's depth change over this many pixels");
-  line("edge_tie_px", fmt::format("{:g}", t.edge_tie_px), "edge tie: pixel centre this close to the shared edge (pixels)");
-  line("silhouette_px", fmt::format("{:g}", t.silhouette_px), "silhouette/crossing tie: this close to the triangle's boundary (pixels)");
-  line("shading_tie_px", fmt::format("{:g}", t.shading_tie_px), "shading tie: both hits the same point within this (pixels)");
-  line("position_rel", fmt::format("{:g}", t.position_rel), "split vertices: same point within this fraction of the mesh size");
+  line("depth_px", fmt::format("{:g}", t.depth_px),
+       "... plus the surface's depth change over this many pixels");
+  line("edge_tie_px", fmt::format("{:g}", t.edge_tie_px),
+       "edge tie: pixel centre this close to the shared edge (pixels)");
+  line("silhouette_px", fmt::format("{:g}", t.silhouette_px),
+       "silhouette/crossing tie: this close to the triangle's boundary (pixels)");
+  line("shading_tie_px", fmt::format("{:g}", t.shading_tie_px),
+       "shading tie: both hits the same point within this (pixels)");
+  line("position_rel", fmt::format("{:g}", t.position_rel),
+       "split vertices: same point within this fraction of the mesh size");
   line("max_mismatches", fmt::format("{}", t.max_mismatches), "gate: mismatch pixels allowed");
-  line("min_ties", fmt::format("{}", t.min_ties), "gate: tie pixels every tie class may have, whatever the fraction");
-  line("max_edge_tie_fraction", fmt::format("{:g}", t.max_edge_tie_fraction), "gate: edge ties / covered pixels");
-  line("max_crossing_tie_fraction", fmt::format("{:g}", t.max_crossing_tie_fraction), "gate: crossing ties / covered pixels");
-  line("max_silhouette_tie_fraction", fmt::format("{:g}", t.max_silhouette_tie_fraction), "gate: silhouette ties / covered pixels");
-  line("max_shading_tie_fraction", fmt::format("{:g}", t.max_shading_tie_fraction), "gate: shading ties / covered pixels");
-  line("max_color_diff", fmt::format("{:.4g}", t.max_color_diff), "gate: largest |a - b| per channel on agreeing pixels (1/255 = one 8-bit level)");
-  line("max_color_rms", fmt::format("{:.4g}", t.max_color_rms), "gate: RMS of |a - b| on agreeing pixels");
+  line("min_ties", fmt::format("{}", t.min_ties),
+       "gate: tie pixels every tie class may have, whatever the fraction");
+  line("max_edge_tie_fraction", fmt::format("{:g}", t.max_edge_tie_fraction),
+       "gate: edge ties / covered pixels");
+  line("max_crossing_tie_fraction", fmt::format("{:g}", t.max_crossing_tie_fraction),
+       "gate: crossing ties / covered pixels");
+  line("max_silhouette_tie_fraction", fmt::format("{:g}", t.max_silhouette_tie_fraction),
+       "gate: silhouette ties / covered pixels");
+  line("max_shading_tie_fraction", fmt::format("{:g}", t.max_shading_tie_fraction),
+       "gate: shading ties / covered pixels");
+  line("max_color_diff", fmt::format("{:.4g}", t.max_color_diff),
+       "gate: largest |a - b| per channel on agreeing pixels (1/255 = one 8-bit level)");
+  line("max_color_rms", fmt::format("{:.4g}", t.max_color_rms),
+       "gate: RMS of |a - b| on agreeing pixels");
   return s;
 }
 

@@ -10,9 +10,17 @@ namespace rayster::gl {
 
 GlContext::GlContext(int width, int height, ColorBuffer buffer) : width_(width), height_(height) {
   // OSMESA_RGBA, 24-bit depth, no stencil or accumulation buffer, compatibility profile.
-  const int attribs[] = {OSMESA_FORMAT,     OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                         OSMESA_STENCIL_BITS, 0,         OSMESA_ACCUM_BITS, 0,
-                         OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE, 0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_COMPAT_PROFILE,
+                         0};
   context_ = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!context_) throw std::runtime_error("OpenGL: OSMesaCreateContextAttribs failed");
   const std::size_t n = std::size_t(width) * std::size_t(height) * 4;
@@ -26,7 +34,8 @@ GlContext::GlContext(int width, int height, ColorBuffer buffer) : width_(width),
   }
   if (!ok) {
     OSMesaDestroyContext(context_);
-    throw std::runtime_error(fmt::format("OpenGL: OSMesaMakeCurrent failed for {}x{}", width, height));
+    throw std::runtime_error(
+        fmt::format("OpenGL: OSMesaMakeCurrent failed for {}x{}", width, height));
   }
 }
 
@@ -42,9 +51,15 @@ int get_int(GLenum name) {
 }
 }  // namespace
 
-int GlContext::max_lights() const { return get_int(GL_MAX_LIGHTS); }
-int GlContext::depth_bits() const { return get_int(GL_DEPTH_BITS); }
-int GlContext::subpixel_bits() const { return get_int(GL_SUBPIXEL_BITS); }
+int GlContext::max_lights() const {
+  return get_int(GL_MAX_LIGHTS);
+}
+int GlContext::depth_bits() const {
+  return get_int(GL_DEPTH_BITS);
+}
+int GlContext::subpixel_bits() const {
+  return get_int(GL_SUBPIXEL_BITS);
+}
 
 void set_llvmpipe_threads(int threads) {
   if (threads > 0) setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);

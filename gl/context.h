@@ -32,9 +32,9 @@ class GlContext {
   int height() const { return height_; }
   std::string renderer() const { return gl_string(GL_RENDERER); }  // "llvmpipe (LLVM 15...)"
   std::string version() const { return gl_string(GL_VERSION); }    // "4.5 (Compatibility ...)"
-  int max_lights() const;    // GL_MAX_LIGHTS (8 in Mesa)
-  int depth_bits() const;    // 24
-  int subpixel_bits() const; // GL_SUBPIXEL_BITS: vertices snap to 1 / 2^bits of a pixel
+  int max_lights() const;                                          // GL_MAX_LIGHTS (8 in Mesa)
+  int depth_bits() const;                                          // 24
+  int subpixel_bits() const;  // GL_SUBPIXEL_BITS: vertices snap to 1 / 2^bits of a pixel
 
  private:
   OSMesaContext context_ = nullptr;

@@ -44,10 +44,11 @@ void load_light(GLenum id, const Light& l, const mat4& view) {
 void load_lights(const LightModel& model, std::span<const Light> lights, const mat4& view,
                  int max_lights, const std::string& scene_path) {
   if (int(lights.size()) > max_lights)
-    throw InputError(scene_path, "/lights",
-                     fmt::format("the scene has {} lights; OpenGL's fixed-function pipeline here has "
-                                 "{} (GL_MAX_LIGHTS)",
-                                 lights.size(), max_lights));
+    throw InputError(
+        scene_path, "/lights",
+        fmt::format("the scene has {} lights; OpenGL's fixed-function pipeline here has "
+                    "{} (GL_MAX_LIGHTS)",
+                    lights.size(), max_lights));
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &model.ambient[0]);
   glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
@@ -56,7 +57,8 @@ void load_lights(const LightModel& model, std::span<const Light> lights, const m
   glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
   glMatrixMode(GL_MODELVIEW);
   for (int i = 0; i < max_lights; ++i) glDisable(GLenum(GL_LIGHT0 + i));
-  for (std::size_t i = 0; i < lights.size(); ++i) load_light(GLenum(GL_LIGHT0 + i), lights[i], view);
+  for (std::size_t i = 0; i < lights.size(); ++i)
+    load_light(GLenum(GL_LIGHT0 + i), lights[i], view);
   glLoadIdentity();
 }
 

@@ -15,7 +15,8 @@ void clip_control(GLenum origin, GLenum depth) {
 
 void check_gl(const char* where) {
   const GLenum e = glGetError();
-  if (e != GL_NO_ERROR) throw std::runtime_error(fmt::format("OpenGL error 0x{:04x} in {}", e, where));
+  if (e != GL_NO_ERROR)
+    throw std::runtime_error(fmt::format("OpenGL error 0x{:04x} in {}", e, where));
 }
 
 std::string gl_string(GLenum name) {

@@ -49,7 +49,8 @@ MeshBuffers::MeshBuffers(const ShadedObject& object, std::uint32_t first_id)
   }
   static_assert(sizeof(uvec3) == 3 * sizeof(std::uint32_t));
   vbo_ = upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(Vertex));
-  ibo_ = upload(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.data(), mesh.triangles.size() * sizeof(uvec3));
+  ibo_ =
+      upload(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.data(), mesh.triangles.size() * sizeof(uvec3));
   index_count_ = GLsizei(mesh.triangles.size() * 3);
 }
 
@@ -82,12 +83,16 @@ void MeshBuffers::bind(GLuint vbo, bool with_color) const {
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-  glVertexPointer(3, GL_FLOAT, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, position)));
-  glNormalPointer(GL_FLOAT, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, normal)));
-  glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, texcoord)));
+  glVertexPointer(3, GL_FLOAT, sizeof(Vertex),
+                  reinterpret_cast<const void*>(offsetof(Vertex, position)));
+  glNormalPointer(GL_FLOAT, sizeof(Vertex),
+                  reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+  glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex),
+                    reinterpret_cast<const void*>(offsetof(Vertex, texcoord)));
   if (with_color) {
     glEnableClientState(GL_COLOR_ARRAY);
-    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, id)));
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex),
+                   reinterpret_cast<const void*>(offsetof(Vertex, id)));
   } else {
     glDisableClientState(GL_COLOR_ARRAY);
   }

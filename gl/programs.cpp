@@ -103,7 +103,8 @@ GLuint compile(const char* program, GLenum type, const char* source) {
     glGetShaderInfoLog(s, sizeof log, nullptr, log);
     glDeleteShader(s);
     throw std::runtime_error(fmt::format("OpenGL: the {} program's {} shader does not compile: {}",
-                                         program, type == GL_VERTEX_SHADER ? "vertex" : "fragment", log));
+                                         program, type == GL_VERTEX_SHADER ? "vertex" : "fragment",
+                                         log));
   }
   return s;
 }
@@ -137,7 +138,11 @@ void Program::set(const char* uniform, int value) const {
   glUniform1i(glGetUniformLocation(id_, uniform), value);
 }
 
-Program make_phong_program() { return Program("phong", kVertex, kPhongFragment); }
-Program make_normals_program() { return Program("normals", kVertex, kNormalsFragment); }
+Program make_phong_program() {
+  return Program("phong", kVertex, kPhongFragment);
+}
+Program make_normals_program() {
+  return Program("normals", kVertex, kNormalsFragment);
+}
 
 }  // namespace rayster::gl

@@ -33,8 +33,12 @@ std::vector<T> read(GLenum format, int components) {
 
 }  // namespace
 
-std::vector<vec4> read_color() { return read<vec4>(GL_RGBA, 4); }
-std::vector<float> read_depth() { return read<float>(GL_DEPTH_COMPONENT, 1); }
+std::vector<vec4> read_color() {
+  return read<vec4>(GL_RGBA, 4);
+}
+std::vector<float> read_depth() {
+  return read<float>(GL_DEPTH_COMPONENT, 1);
+}
 
 std::size_t decode_ids(const std::vector<vec4>& colors, const std::vector<std::uint32_t>& first_ids,
                        std::uint32_t end_id, Framebuffer& fb) {

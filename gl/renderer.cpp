@@ -61,8 +61,8 @@ struct GlRenderer::State {
     const vec3 bg = frame->scene->image.background;
     glClearColor(bg.x, bg.y, bg.z, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    load_lights(frame->scene->light_model, frame->scene->lights, frame->camera.view(), info.max_lights,
-                frame->scene->path);
+    load_lights(frame->scene->light_model, frame->scene->lights, frame->camera.view(),
+                info.max_lights, frame->scene->path);
     if (phong_mode()) {
       phong->use();
       phong->set("light_count", int(frame->scene->lights.size()));
@@ -153,7 +153,9 @@ GlRenderer::GlRenderer(const Frame& frame, ColorBuffer buffer)
 
 GlRenderer::~GlRenderer() = default;
 
-const GlInfo& GlRenderer::info() const { return s_->info; }
+const GlInfo& GlRenderer::info() const {
+  return s_->info;
+}
 
 void GlRenderer::draw() {
   s_->colour_pass();
@@ -170,7 +172,9 @@ Framebuffer GlRenderer::render() {
   s_->id_pass();
   glFinish();
   const std::size_t bad = decode_ids(read_color(), s_->first_ids, s_->end_id, fb);
-  if (bad) throw std::runtime_error(fmt::format("OpenGL: {} pixels of the ID pass decode to no triangle", bad));
+  if (bad)
+    throw std::runtime_error(
+        fmt::format("OpenGL: {} pixels of the ID pass decode to no triangle", bad));
   const std::vector<float> id_depth = read_depth();
 
   s_->normal_pass();
@@ -188,8 +192,12 @@ Framebuffer GlRenderer::render() {
   return fb;
 }
 
-std::size_t GlRenderer::pass_depth_differences() const { return s_->depth_differences; }
+std::size_t GlRenderer::pass_depth_differences() const {
+  return s_->depth_differences;
+}
 
-Framebuffer render(const Frame& frame) { return GlRenderer(frame).render(); }
+Framebuffer render(const Frame& frame) {
+  return GlRenderer(frame).render();
+}
 
 }  // namespace rayster::gl

@@ -9,12 +9,14 @@ namespace {
 GLuint upload(const Texture& t, TextureFilter filter) {
   std::vector<vec4> texels(std::size_t(t.width()) * std::size_t(t.height()));
   for (int j = 0; j < t.height(); ++j)
-    for (int i = 0; i < t.width(); ++i) texels[std::size_t(j) * std::size_t(t.width()) + std::size_t(i)] = t.texel(i, j);
+    for (int i = 0; i < t.width(); ++i)
+      texels[std::size_t(j) * std::size_t(t.width()) + std::size_t(i)] = t.texel(i, j);
   GLuint id = 0;
   glGenTextures(1, &id);
   glBindTexture(GL_TEXTURE_2D, id);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, t.width(), t.height(), 0, GL_RGBA, GL_FLOAT, texels.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, t.width(), t.height(), 0, GL_RGBA, GL_FLOAT,
+               texels.data());
   const GLint f = filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, f);  // no mipmaps: complete without them
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, f);

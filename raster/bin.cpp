@@ -26,7 +26,9 @@ TileRect tile_rect(const PixelBounds& b) {
           std::uint16_t(b.x1 / kBinTileSize), std::uint16_t(b.y1 / kBinTileSize)};
 }
 
-bool binned(const TileRect& r) { return r.x0 <= r.x1 && r.y0 <= r.y1; }
+bool binned(const TileRect& r) {
+  return r.x0 <= r.x1 && r.y0 <= r.y1;
+}
 
 // Bounds of a triangle worth binning: not degenerate and covering some pixel centre's box.
 TileRect rect_of(const std::array<WindowVertex, 3>& v, int width, int height) {
@@ -55,8 +57,10 @@ template <class F>
 void for_each_in_chunk(const Frame& frame, const FrameGeometry& g, std::size_t c, F&& f) {
   const std::size_t begin = c * kChunk, end = std::min(g.triangle_count, begin + kChunk);
   // The object holding `begin`: the last one whose first triangle is <= begin.
-  std::size_t o = std::size_t(std::upper_bound(g.first_triangle.begin(), g.first_triangle.end(), begin) -
-                              g.first_triangle.begin()) - 1;
+  std::size_t o =
+      std::size_t(std::upper_bound(g.first_triangle.begin(), g.first_triangle.end(), begin) -
+                  g.first_triangle.begin()) -
+      1;
   for (std::size_t s = begin; s < end; ++o) {
     const std::size_t n = frame.objects[o].triangle_count();
     const std::size_t last = std::min(end, g.first_triangle[o] + n);
@@ -164,7 +168,7 @@ void bin_frame(const Frame& frame, FrameGeometry& g) {
       const uvec3& index = frame.objects[std::size_t(ref.object)].indices(std::size_t(ref.prim));
       const std::vector<std::uint16_t>& codes = g.codes[std::size_t(ref.object)];
       const std::uint16_t c0 = codes[index[0]], c1 = codes[index[1]], c2 = codes[index[2]];
-      if (c0 & c1 & c2) return;  // all three outside one plane: trivially rejected
+      if (c0 & c1 & c2) return;               // all three outside one plane: trivially rejected
       if (!((c0 | c1 | c2) & kClipPlanes)) {  // trivially accepted: no clipping
         rect = rect_of(mesh_window_triangle(g, frame, ref).v, width, height);
         if (binned(rect)) add(rect);
@@ -224,8 +228,7 @@ void bin_frame(const Frame& frame, FrameGeometry& g) {
         for (; piece < piece_rects.size(); ++piece) {
           const WindowTriangle& p = g.chunk_pieces[c][piece];
           if (p.ref.object != ref.object || p.ref.prim != ref.prim) break;
-          put(piece_rects[piece],
-              {kPieceFlag, std::uint32_t(g.chunk_piece_base[c] + piece)});
+          put(piece_rects[piece], {kPieceFlag, std::uint32_t(g.chunk_piece_base[c] + piece)});
         }
       } else if (binned(rect)) {
         put(rect, {std::uint32_t(ref.object), std::uint32_t(ref.prim)});

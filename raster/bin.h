@@ -36,9 +36,9 @@ inline constexpr std::uint32_t kPieceFlag = 0x80000000u;
 
 struct Bins {
   int tiles_x = 0, tiles_y = 0;
-  std::vector<Tile> tiles;             // row by row, kBinTileSize square (smaller at the edges)
-  std::vector<std::uint32_t> begin;    // tiles.size() + 1 offsets into entries
-  std::vector<BinEntry> entries;       // bin by bin, each in submission order
+  std::vector<Tile> tiles;           // row by row, kBinTileSize square (smaller at the edges)
+  std::vector<std::uint32_t> begin;  // tiles.size() + 1 offsets into entries
+  std::vector<BinEntry> entries;     // bin by bin, each in submission order
   std::span<const BinEntry> bin(std::size_t tile) const {
     return {entries.data() + begin[tile], entries.data() + begin[tile + 1]};
   }
@@ -48,11 +48,11 @@ struct Bins {
 // reused (no allocation, no page faults, after the first frame of a given size).
 struct FrameGeometry {
   GuardBand band;
-  std::vector<std::vector<vec4>> window;           // per object, per vertex: window x, y, z, 1/w
-  std::vector<std::vector<std::uint16_t>> codes;   // per object, per vertex: outcode
-  std::vector<WindowTriangle> pieces;              // pieces of clipped triangles
-  std::vector<std::size_t> first_triangle;         // per object: submission index of prim 0
-  std::size_t triangle_count = 0;                  // triangles submitted (all objects)
+  std::vector<std::vector<vec4>> window;          // per object, per vertex: window x, y, z, 1/w
+  std::vector<std::vector<std::uint16_t>> codes;  // per object, per vertex: outcode
+  std::vector<WindowTriangle> pieces;             // pieces of clipped triangles
+  std::vector<std::size_t> first_triangle;        // per object: submission index of prim 0
+  std::size_t triangle_count = 0;                 // triangles submitted (all objects)
   Bins bins;
 
   // The window triangle a bin entry stands for (stage 5's output, ready for setup).
@@ -64,10 +64,10 @@ struct FrameGeometry {
   struct TileRect {
     std::uint16_t x0, y0, x1, y1;  // inclusive tile range; x0 > x1: not binned
   };
-  std::vector<TileRect> rects;                   // per submitted triangle
+  std::vector<TileRect> rects;  // per submitted triangle
   std::vector<std::vector<WindowTriangle>> chunk_pieces;
   std::vector<std::vector<TileRect>> chunk_piece_rects;
-  std::vector<std::uint32_t> counts;             // per chunk, per tile
+  std::vector<std::uint32_t> counts;  // per chunk, per tile
   std::vector<std::size_t> chunk_piece_base;
 };
 

@@ -11,16 +11,26 @@ GuardBand guard_band(const Camera& camera) {
 
 std::string plane_name(std::uint16_t bit) {
   switch (bit) {
-    case kNear: return "near";
-    case kFar: return "far";
-    case kGuardLeft: return "guard-band left";
-    case kGuardRight: return "guard-band right";
-    case kGuardBottom: return "guard-band bottom";
-    case kGuardTop: return "guard-band top";
-    case kViewLeft: return "view-volume left";
-    case kViewRight: return "view-volume right";
-    case kViewBottom: return "view-volume bottom";
-    case kViewTop: return "view-volume top";
+    case kNear:
+      return "near";
+    case kFar:
+      return "far";
+    case kGuardLeft:
+      return "guard-band left";
+    case kGuardRight:
+      return "guard-band right";
+    case kGuardBottom:
+      return "guard-band bottom";
+    case kGuardTop:
+      return "guard-band top";
+    case kViewLeft:
+      return "view-volume left";
+    case kViewRight:
+      return "view-volume right";
+    case kViewBottom:
+      return "view-volume bottom";
+    case kViewTop:
+      return "view-volume top";
   }
   return "?";
 }

@@ -31,13 +31,13 @@ namespace rayster::raster {
 
 // Outcode bits: which side of which plane a clip-space vertex lies on (set = outside).
 enum ClipBits : std::uint16_t {
-  kNear = 1 << 0,          // z < -w: nearer than the near plane, or behind the eye
-  kFar = 1 << 1,           // z > w: beyond the far plane
-  kGuardLeft = 1 << 2,     // x < -gx w
-  kGuardRight = 1 << 3,    // x > gx w
-  kGuardBottom = 1 << 4,   // y < -gy w (NDC y is up)
-  kGuardTop = 1 << 5,      // y > gy w
-  kViewLeft = 1 << 6,      // x < -w: left of the image (for trivial rejection only)
+  kNear = 1 << 0,         // z < -w: nearer than the near plane, or behind the eye
+  kFar = 1 << 1,          // z > w: beyond the far plane
+  kGuardLeft = 1 << 2,    // x < -gx w
+  kGuardRight = 1 << 3,   // x > gx w
+  kGuardBottom = 1 << 4,  // y < -gy w (NDC y is up)
+  kGuardTop = 1 << 5,     // y > gy w
+  kViewLeft = 1 << 6,     // x < -w: left of the image (for trivial rejection only)
   kViewRight = 1 << 7,
   kViewBottom = 1 << 8,
   kViewTop = 1 << 9,
@@ -56,16 +56,26 @@ GuardBand guard_band(const Camera& camera);
 // Signed distance-like value of p to clip plane `bit` (>= 0 inside); any bit of ClipBits.
 inline double plane_distance(const glm::dvec4& p, std::uint16_t bit, const GuardBand& band) {
   switch (bit) {
-    case kNear: return p.z + p.w;
-    case kFar: return p.w - p.z;
-    case kGuardLeft: return p.x + band.gx * p.w;
-    case kGuardRight: return band.gx * p.w - p.x;
-    case kGuardBottom: return p.y + band.gy * p.w;
-    case kGuardTop: return band.gy * p.w - p.y;
-    case kViewLeft: return p.x + p.w;
-    case kViewRight: return p.w - p.x;
-    case kViewBottom: return p.y + p.w;
-    case kViewTop: return p.w - p.y;
+    case kNear:
+      return p.z + p.w;
+    case kFar:
+      return p.w - p.z;
+    case kGuardLeft:
+      return p.x + band.gx * p.w;
+    case kGuardRight:
+      return band.gx * p.w - p.x;
+    case kGuardBottom:
+      return p.y + band.gy * p.w;
+    case kGuardTop:
+      return band.gy * p.w - p.y;
+    case kViewLeft:
+      return p.x + p.w;
+    case kViewRight:
+      return p.w - p.x;
+    case kViewBottom:
+      return p.y + p.w;
+    case kViewTop:
+      return p.w - p.y;
   }
   return 0.0;
 }
@@ -85,11 +95,11 @@ std::string plane_name(std::uint16_t bit);  // "near", "far", "guard-band left",
 inline constexpr int kMaxPolygonVertices = 3 + kClipPlaneCount;
 struct ClippedPolygon {
   TriangleRef ref;
-  int count = 0;                                   // vertices; 0 when nothing is left
-  std::array<ClipVertex, kMaxPolygonVertices> v;   // convex, in the triangle's winding order
-  std::uint16_t outcode_or = 0;    // planes some vertex is outside of
-  std::uint16_t outcode_and = 0;   // planes every vertex is outside of
-  std::uint16_t clipped = 0;       // planes that actually cut the polygon
+  int count = 0;                                  // vertices; 0 when nothing is left
+  std::array<ClipVertex, kMaxPolygonVertices> v;  // convex, in the triangle's winding order
+  std::uint16_t outcode_or = 0;                   // planes some vertex is outside of
+  std::uint16_t outcode_and = 0;                  // planes every vertex is outside of
+  std::uint16_t clipped = 0;                      // planes that actually cut the polygon
   bool trivially_accepted() const { return (outcode_or & kClipPlanes) == 0; }
   bool trivially_rejected() const { return outcode_and != 0; }
   // Fan triangulation (0, i + 1, i + 2), i in [0, count - 2): the pieces rasterized.

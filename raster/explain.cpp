@@ -49,9 +49,10 @@ bool same_hit(const Hit& a, const Hit& b) {
 RasterExplanation explain_pixel(const Frame& frame, const RasterOptions& options, ivec2 pixel) {
   const int width = frame.width(), height = frame.height();
   if (pixel.x < 0 || pixel.y < 0 || pixel.x >= width || pixel.y >= height)
-    throw InputError("", "--explain",
-                     fmt::format("pixel {},{} is outside the {}x{} image (x in [0, {}], y in [0, {}])",
-                                 pixel.x, pixel.y, width, height, width - 1, height - 1));
+    throw InputError(
+        "", "--explain",
+        fmt::format("pixel {},{} is outside the {}x{} image (x in [0, {}], y in [0, {}])", pixel.x,
+                    pixel.y, width, height, width - 1, height - 1));
   RasterExplanation e;
   e.pixel = pixel;
   e.options = options;
@@ -149,18 +150,19 @@ std::string clip_planes(std::uint16_t bits) {
 std::string clipping_text(const ClippedPolygon& p) {
   if (p.trivially_accepted())
     return "inside the near, far and guard-band planes: unchanged (trivially accepted)";
-  return fmt::format("vertices outside {}; Sutherland-Hodgman cut it at {}: a polygon of {} "
-                     "vertices, drawn as a fan of {} triangle(s)",
-                     clip_planes(p.outcode_or & kClipPlanes), clip_planes(p.clipped), p.count,
-                     p.triangle_count());
+  return fmt::format(
+      "vertices outside {}; Sutherland-Hodgman cut it at {}: a polygon of {} "
+      "vertices, drawn as a fan of {} triangle(s)",
+      clip_planes(p.outcode_or & kClipPlanes), clip_planes(p.clipped), p.count, p.triangle_count());
 }
 
 std::string edge_verdict(const EdgeFunction& edge, double e, bool inside, FillRule rule) {
   if (e > 0.0) return "> 0: inside";
   if (e < 0.0) return "< 0: outside";
   if (rule == FillRule::Inclusive) return "= 0: on the edge; inclusive rule: inside";
-  const std::string kind = edge.is_left() ? "a left edge" : edge.is_top() ? "a top edge"
-                                                                         : "neither left nor top";
+  const std::string kind = edge.is_left()  ? "a left edge"
+                           : edge.is_top() ? "a top edge"
+                                           : "neither left nor top";
   return fmt::format("= 0: on the edge, which is {}; top-left rule: {}", kind,
                      inside ? "inside" : "outside");
 }
@@ -188,18 +190,21 @@ std::string triangle_name(const RasterExplanation& e, std::size_t i, const Frame
 std::string to_string(const RasterExplanation& e, const Frame& frame) {
   const bool depth_test = e.options.depth_test;
   std::string s;
-  s += fmt::format("Rasterizing pixel ({}, {}): centre ({}, {}) in image coordinates (x right, y down)\n",
-                   e.pixel.x, e.pixel.y, e.pixel.x + 0.5, e.pixel.y + 0.5);
+  s += fmt::format(
+      "Rasterizing pixel ({}, {}): centre ({}, {}) in image coordinates (x right, y down)\n",
+      e.pixel.x, e.pixel.y, e.pixel.x + 0.5, e.pixel.y + 0.5);
   s += fmt::format("  image {}x{}, shading {}, interpolation {}, culling {}, fill rule {}\n",
                    frame.width(), frame.height(), to_string(frame.options.shading),
                    to_string(frame.options.interp), to_string(frame.options.cull),
                    to_string(e.options.fill_rule));
-  s += depth_test ? "  depth test GL_LESS on window depth in [0, 1], cleared to 1 (the seed's "
-                    "\"z > Z-buffer\" with z flipped)\n"
-                  : "  no depth test (--no-depth-test): every fragment is drawn, the last one wins\n";
-  s += fmt::format("  tile [{}, {}) x [{}, {}): edge functions and z step from its first pixel "
-                   "centre ({}, {})\n",
-                   e.tile.x0, e.tile.x1, e.tile.y0, e.tile.y1, e.tile.x0 + 0.5, e.tile.y0 + 0.5);
+  s += depth_test
+           ? "  depth test GL_LESS on window depth in [0, 1], cleared to 1 (the seed's "
+             "\"z > Z-buffer\" with z flipped)\n"
+           : "  no depth test (--no-depth-test): every fragment is drawn, the last one wins\n";
+  s += fmt::format(
+      "  tile [{}, {}) x [{}, {}): edge functions and z step from its first pixel "
+      "centre ({}, {})\n",
+      e.tile.x0, e.tile.x1, e.tile.y0, e.tile.y1, e.tile.x0 + 0.5, e.tile.y0 + 0.5);
   s += fmt::format("  Z-buffer[{}, {}] <- 1 (FAR)\n", e.pixel.x, e.pixel.y);
   s += fmt::format("{} triangle(s) have a bounding box covering the pixel, in submission order:\n",
                    e.triangles.size());
@@ -224,8 +229,9 @@ std::string to_string(const RasterExplanation& e, const Frame& frame) {
     for (const PieceAtPixel& p : t.pieces) {
       const TriangleSetup& st = p.setup;
       if (!t.polygon.trivially_accepted()) {
-        s += fmt::format("  piece {} of the fan (weights of the original v0, v1, v2 at its corners):\n",
-                         p.piece);
+        s += fmt::format(
+            "  piece {} of the fan (weights of the original v0, v1, v2 at its corners):\n",
+            p.piece);
         for (int k = 0; k < 3; ++k)
           s += fmt::format("    window {}  weights {}\n", to_string(p.window.v[k].p_window),
                            to_string(p.window.v[k].weights));
@@ -234,9 +240,10 @@ std::string to_string(const RasterExplanation& e, const Frame& frame) {
         s += "  6 setup: zero area: no fragments (as in OpenGL)\n";
         continue;
       }
-      s += fmt::format("  6 setup: 2 x signed area {:.9g} ({} on screen), pixel box [{}, {}] x [{}, {}]\n",
-                       st.area2, st.area2 > 0 ? "clockwise" : "counter-clockwise", st.bounds.x0,
-                       st.bounds.x1, st.bounds.y0, st.bounds.y1);
+      s += fmt::format(
+          "  6 setup: 2 x signed area {:.9g} ({} on screen), pixel box [{}, {}] x [{}, {}]\n",
+          st.area2, st.area2 > 0 ? "clockwise" : "counter-clockwise", st.bounds.x0, st.bounds.x1,
+          st.bounds.y0, st.bounds.y1);
       s += fmt::format("  8 coverage at the centre ({}, {}):\n", e.pixel.x + 0.5, e.pixel.y + 0.5);
       const int from[3] = {1, 2, 0}, to[3] = {2, 0, 1};
       for (int k = 0; k < 3; ++k)
@@ -245,25 +252,30 @@ std::string to_string(const RasterExplanation& e, const Frame& frame) {
                          edge_verdict(st.edge[k], p.fragment.e[k], p.fragment.inside_edge[k],
                                       e.options.fill_rule));
       s += fmt::format("    covered: {}\n", p.fragment.covered ? "yes, a fragment" : "no");
-      s += fmt::format("    barycentrics in screen space ({:.6g}, {:.6g}, {:.6g}) of this piece's corners\n",
-                       p.screen_weights[0], p.screen_weights[1], p.screen_weights[2]);
-      s += fmt::format("      of the triangle: affine ({:.6g}, {:.6g}, {:.6g}), perspective-correct "
-                       "({:.6g}, {:.6g}, {:.6g})\n",
-                       p.affine_weights[0], p.affine_weights[1], p.affine_weights[2],
-                       1.0 - double(p.hit.b1) - double(p.hit.b2), p.hit.b1, p.hit.b2);
-      s += fmt::format("    depth: window z {:.9g} (z-buffer float {:.9g}), eye depth 1/(1/w) = {:.9g}\n",
-                       p.fragment.z, p.fragment.depth, p.hit.depth);
+      s += fmt::format(
+          "    barycentrics in screen space ({:.6g}, {:.6g}, {:.6g}) of this piece's corners\n",
+          p.screen_weights[0], p.screen_weights[1], p.screen_weights[2]);
+      s += fmt::format(
+          "      of the triangle: affine ({:.6g}, {:.6g}, {:.6g}), perspective-correct "
+          "({:.6g}, {:.6g}, {:.6g})\n",
+          p.affine_weights[0], p.affine_weights[1], p.affine_weights[2],
+          1.0 - double(p.hit.b1) - double(p.hit.b2), p.hit.b1, p.hit.b2);
+      s += fmt::format(
+          "    depth: window z {:.9g} (z-buffer float {:.9g}), eye depth 1/(1/w) = {:.9g}\n",
+          p.fragment.z, p.fragment.depth, p.hit.depth);
       if (!p.tested) continue;
       const std::string stored =
           p.stored_winner ? fmt::format("{:.9g}, from [{}]", p.stored_depth, *p.stored_winner + 1)
                           : fmt::format("{:.9g}, cleared (FAR)", p.stored_depth);
       if (depth_test)
-        s += fmt::format("  9 depth test: {:.9g} < Z-buffer[{}, {}] = {}: {}\n", p.fragment.depth,
-                         e.pixel.x, e.pixel.y, stored,
-                         p.passed ? "pass; Z-buffer and winner take this fragment" : "fail; discarded");
+        s += fmt::format(
+            "  9 depth test: {:.9g} < Z-buffer[{}, {}] = {}: {}\n", p.fragment.depth, e.pixel.x,
+            e.pixel.y, stored,
+            p.passed ? "pass; Z-buffer and winner take this fragment" : "fail; discarded");
       else
-        s += fmt::format("  9 no depth test: drawn over {} (last writer wins)\n",
-                         p.stored_winner ? fmt::format("[{}]", *p.stored_winner + 1) : "the background");
+        s += fmt::format(
+            "  9 no depth test: drawn over {} (last writer wins)\n",
+            p.stored_winner ? fmt::format("[{}]", *p.stored_winner + 1) : "the background");
     }
   }
 
@@ -272,8 +284,9 @@ std::string to_string(const RasterExplanation& e, const Frame& frame) {
     s += "Winner: none; the pixel shows the background\n";
   } else {
     s += fmt::format("Winner: [{}] {}\n", *e.winner + 1, triangle_name(e, *e.winner, frame));
-    s += fmt::format("  10 resolve: Hit eye depth {:.9g}, b1 {:.9g}, b2 {:.9g} (vertex 0 gets {:.9g})\n",
-                     e.hit.depth, e.hit.b1, e.hit.b2, 1.0 - double(e.hit.b1) - double(e.hit.b2));
+    s += fmt::format(
+        "  10 resolve: Hit eye depth {:.9g}, b1 {:.9g}, b2 {:.9g} (vertex 0 gets {:.9g})\n",
+        e.hit.depth, e.hit.b1, e.hit.b2, 1.0 - double(e.hit.b1) - double(e.hit.b2));
   }
   s += fmt::format("  the full render stored {} for this pixel\n",
                    e.matches_render ? "the same Hit" : "a DIFFERENT Hit (please report this)");
@@ -325,9 +338,10 @@ json to_json(const RasterExplanation& e, const Frame& frame) {
         jp["zbuffer_depth"] = p.fragment.depth;
         jp["eye_depth"] = p.hit.depth;
         if (p.tested) {
-          jp["depth_test"] = {{"stored", p.stored_depth},
-                              {"stored_from", p.stored_winner ? json(*p.stored_winner) : json(nullptr)},
-                              {"passed", p.passed}};
+          jp["depth_test"] = {
+              {"stored", p.stored_depth},
+              {"stored_from", p.stored_winner ? json(*p.stored_winner) : json(nullptr)},
+              {"passed", p.passed}};
         }
       }
       pieces.push_back(jp);

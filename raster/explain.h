@@ -13,11 +13,10 @@
 
 #include <array>
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "common/frame.h"
 #include "common/hit.h"
@@ -31,17 +30,17 @@ namespace rayster::raster {
 
 // One piece of a triangle (the whole triangle unless clipping cut it) at the pixel.
 struct PieceAtPixel {
-  int piece = 0;              // index in the clipped polygon's fan
-  WindowTriangle window;      // stage 5's output
-  TriangleSetup setup;        // stage 6's
-  FragmentProbe fragment;     // stage 8's, at this pixel
+  int piece = 0;                           // index in the clipped polygon's fan
+  WindowTriangle window;                   // stage 5's output
+  TriangleSetup setup;                     // stage 6's
+  FragmentProbe fragment;                  // stage 8's, at this pixel
   std::array<double, 3> screen_weights{};  // of the piece's own vertices, linear in the image
   std::array<double, 3> affine_weights{};  // of the original triangle, linear in the image
   Hit hit;                    // stage 10: perspective-correct (or affine) weights, eye depth
   bool tested = false;        // a fragment reached the depth test
   float stored_depth = 1.0f;  // what Z-buffer[i, j] held at that moment
   std::optional<std::size_t> stored_winner;  // whose depth that was (index into triangles)
-  bool passed = false;        // it passed (and wrote), or without a depth test was drawn
+  bool passed = false;  // it passed (and wrote), or without a depth test was drawn
 };
 
 struct TriangleAtPixel {
@@ -51,21 +50,21 @@ struct TriangleAtPixel {
   std::array<vec4, 3> p_clip{};
   std::array<std::optional<vec3>, 3> p_ndc, p_window;  // only in front of the eye (w > 0)
   bool front_facing = true;
-  bool culled = false;        // --cull back dropped it at primitive assembly
-  ClippedPolygon polygon;     // what clipping did
+  bool culled = false;               // --cull back dropped it at primitive assembly
+  ClippedPolygon polygon;            // what clipping did
   std::vector<PieceAtPixel> pieces;  // the pieces whose bounding box covers the pixel
 };
 
 struct RasterExplanation {
   ivec2 pixel{0};
   RasterOptions options;
-  Tile tile{0, 0, 0, 0};                 // the bin tile: its first pixel is the reference corner
+  Tile tile{0, 0, 0, 0};  // the bin tile: its first pixel is the reference corner
   std::vector<TriangleAtPixel> triangles;
-  std::optional<std::size_t> winner;     // index into triangles
+  std::optional<std::size_t> winner;  // index into triangles
   std::optional<std::size_t> winner_piece;
-  Hit hit;                               // the winner's Hit (background if none)
-  float final_depth = 1.0f;              // the z-buffer at the end
-  Hit render_hit;                        // what the full render stored for this pixel
+  Hit hit;                   // the winner's Hit (background if none)
+  float final_depth = 1.0f;  // the z-buffer at the end
+  Hit render_hit;            // what the full render stored for this pixel
   bool matches_render = true;
   std::optional<ShadingExplanation> shading;
 };

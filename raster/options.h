@@ -21,11 +21,11 @@ enum class FillRule {
 };
 
 struct RasterOptions {
-  bool depth_test = true;                 // false: --no-depth-test, last writer wins
+  bool depth_test = true;  // false: --no-depth-test, last writer wins
   FillRule fill_rule = FillRule::TopLeft;
-  bool count_coverage = false;            // also count fragments per pixel (overdraw; tests)
-  bool keep_hits = true;  // Rasterizer::render keeps the image's visibility buffer (hits())
-  bool aovs = true;       // every AOV; false: the colour only (Framebuffer::has_aovs)
+  bool count_coverage = false;  // also count fragments per pixel (overdraw; tests)
+  bool keep_hits = true;        // Rasterizer::render keeps the image's visibility buffer (hits())
+  bool aovs = true;             // every AOV; false: the colour only (Framebuffer::has_aovs)
 };
 
 std::string to_string(FillRule rule);  // "top-left", "inclusive"

@@ -5,24 +5,31 @@
 //   stage                          function (file)                        in -> out
 //   1  vertex stage (shared)       run_vertex_stage (common/vertex_stage)  Object -> ShadedObject
 //                                  (run by make_frame: object -> world -> eye -> clip, varyings)
-//   2  primitive assembly          assemble (assemble.h)                   3 indices -> ClipTriangle
+//   2  primitive assembly          assemble (assemble.h)                   3 indices ->
+//   ClipTriangle
 //                                  "v_i^1, v_i^2, v_i^3 -> triangle"; --cull back drops back faces
-//   3  clipping                    clip_triangle (clip.h)                  ClipTriangle -> ClippedPolygon
+//   3  clipping                    clip_triangle (clip.h)                  ClipTriangle ->
+//   ClippedPolygon
 //                                  in homogeneous clip space, before the divide: near and far
 //                                  planes always, x and y only against a wide guard band
 //   4  perspective divide          perspective_divide (viewport.h)         ClipVertex -> NdcVertex
 //                                  the warp itself: afterwards all rays are parallel to z
-//   5  viewport                    viewport (viewport.h)                   NdcVertex -> WindowVertex
+//   5  viewport                    viewport (viewport.h)                   NdcVertex ->
+//   WindowVertex
 //                                  Camera::ndc_to_window: image x, y (y down), depth in [0, 1]
-//   6  triangle setup              setup_triangle (setup.h)                WindowTriangle -> TriangleSetup
+//   6  triangle setup              setup_triangle (setup.h)                WindowTriangle ->
+//   TriangleSetup
 //                                  edge functions, fill rule, planes for z, 1/w, b/w
-//   7  binning                     bin_frame (bin.h)                       Frame -> Bins (128x128 tiles)
-//   8  rasterization               rasterize_in_tile (rasterize.h)         TriangleSetup x Tile -> fragments
+//   7  binning                     bin_frame (bin.h)                       Frame -> Bins (128x128
+//   tiles) 8  rasterization               rasterize_in_tile (rasterize.h)         TriangleSetup x
+//   Tile -> fragments
 //                                  "during rasterization, the z value can be computed
 //                                  incrementally (fast!)": edge values and z by exact steps
-//   9  depth test                  depth_test_passes (zbuffer.h)           fragment z vs Z-buffer[i, j]
+//   9  depth test                  depth_test_passes (zbuffer.h)           fragment z vs
+//   Z-buffer[i, j]
 //                                  the seed's "if z > Z-buffer[i, j]", with GL's z flipped
-//   10 resolve                     resolve_tile (zbuffer.h)                TileState -> Hit per pixel
+//   10 resolve                     resolve_tile (zbuffer.h)                TileState -> Hit per
+//   pixel
 //                                  the winner's barycentrics and eye depth (the visibility buffer)
 //   11 fragment stage (shared)     shade_tile (common/fragment_stage)      Hit -> colour, AOVs
 //   12 framebuffer and AOVs        Framebuffer, write_png/write_exr (common/)

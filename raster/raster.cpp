@@ -20,8 +20,8 @@ void draw_bin(const Frame& frame, const FrameGeometry& g, std::span<const BinEnt
   TriangleSetup s;
   // lecture 04: for each triangle A (of this tile's bin, in submission order)
   for (const BinEntry& entry : entries) {
-    setup_triangle(g.triangle(frame, entry), options.fill_rule, frame.options.interp, width,
-                   height, s);  // stage 6
+    setup_triangle(g.triangle(frame, entry), options.fill_rule, frame.options.interp, width, height,
+                   s);  // stage 6
     if (s.degenerate) continue;
     const auto id = std::int32_t(state.drawn.size());
     state.drawn.push_back(resolve_setup(s));
@@ -51,7 +51,8 @@ const Framebuffer& Rasterizer::render(const Frame& frame) {
 void Rasterizer::run(const Frame& frame, bool shade) {
   const int width = frame.width(), height = frame.height();
   const bool keep_hits = !shade || options_.keep_hits;
-  if (keep_hits && (hits_.width != width || hits_.height != height)) hits_ = HitBuffer(width, height);
+  if (keep_hits && (hits_.width != width || hits_.height != height))
+    hits_ = HitBuffer(width, height);
   const vec3 background = frame.scene->image.background;
   if (shade && (fb_.width != width || fb_.height != height || fb_.has_aovs() != options_.aovs))
     fb_ = Framebuffer(width, height, background, options_.aovs);

@@ -67,6 +67,7 @@ class Rasterizer {
 
 // One-off conveniences.
 HitBuffer rasterize(const Frame& frame, const RasterOptions& options = {});
-Framebuffer render(const Frame& frame, const RasterOptions& options = {}, HitBuffer* hits = nullptr);
+Framebuffer render(const Frame& frame, const RasterOptions& options = {},
+                   HitBuffer* hits = nullptr);
 
 }  // namespace rayster::raster

@@ -12,9 +12,10 @@ namespace {
 // so that no compiler contraction (a fused multiply-add in one copy and not in another) can
 // make --explain see a different number than the render did.
 struct CornerValues {
-  std::array<double, 3> e, a, b;  // edge values at the corner, d/dx, d/dy (exact: float differences)
-  std::array<bool, 3> ties;       // fill-rule owners
-  double z, zdx, zdy;             // z at the corner; its steps rounded to float precision
+  std::array<double, 3> e, a,
+      b;                     // edge values at the corner, d/dx, d/dy (exact: float differences)
+  std::array<bool, 3> ties;  // fill-rule owners
+  double z, zdx, zdy;        // z at the corner; its steps rounded to float precision
 };
 
 [[gnu::noinline]] CornerValues corner_values(const TriangleSetup& s, const Tile& tile) {
@@ -37,10 +38,14 @@ struct CornerValues {
 
 // Every value the inner loop computes is "row value + small integer * exact step": one
 // rounding, the same with or without fused multiply-add.
-inline double step(double row, double d, double slope) { return row + d * slope; }
+inline double step(double row, double d, double slope) {
+  return row + d * slope;
+}
 
 // e > 0, or e == 0 on an edge that owns its ties: the fill rule as a branch-free mask.
-inline bool inside(double e, bool owns_ties) { return (e > 0.0) | ((e == 0.0) & owns_ties); }
+inline bool inside(double e, bool owns_ties) {
+  return (e > 0.0) | ((e == 0.0) & owns_ties);
+}
 
 // What every pixel of a triangle within a tile uses: the planes' steps one pixel right, the
 // fill rule's owners of ties, the bounding box's columns and the triangle's id.
@@ -101,8 +106,8 @@ inline Row row_values(const CornerValues& c, int ly) {
 
 // lecture 04: for every pixel in A
 template <bool kDepthTest, bool kCount>
-[[gnu::always_inline]] inline void kernel(const CornerValues& c, int lx0, int lx1, int ly0,
-                                          int ly1, std::int32_t id, TileState& st) {
+[[gnu::always_inline]] inline void kernel(const CornerValues& c, int lx0, int lx1, int ly0, int ly1,
+                                          std::int32_t id, TileState& st) {
   const Span s{c.a[0], c.a[1], c.a[2], c.zdx, c.ties[0], c.ties[1], c.ties[2], lx0, lx1, id};
   const auto at = [](int ly, int lx) { return ly * TileState::kSide + lx; };
   if (lx1 - lx0 < kBlock) {
@@ -134,7 +139,8 @@ template <bool kDepthTest, bool kCount>
     const double e10 = step(r.e1, d0, s.a1), e11 = step(r.e1, d1, s.a1);
     const double e20 = step(r.e2, d0, s.a2), e21 = step(r.e2, d1, s.a2);
     if ((e00 < 0.0 && e01 < 0.0) || (e10 < 0.0 && e11 < 0.0) || (e20 < 0.0 && e21 < 0.0)) continue;
-    const bool full = (e00 > 0.0) & (e01 > 0.0) & (e10 > 0.0) & (e11 > 0.0) & (e20 > 0.0) & (e21 > 0.0);
+    const bool full =
+        (e00 > 0.0) & (e01 > 0.0) & (e10 > 0.0) & (e11 > 0.0) & (e20 > 0.0) & (e21 > 0.0);
     if (full && !kCount) {
       for (int lx = lx0; lx <= lx1; ++lx) {
         const float z = float(step(r.z, double(lx), s.zdx));
@@ -155,9 +161,8 @@ template <bool kDepthTest, bool kCount>
 
 }  // namespace
 
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
-void rasterize_in_tile(const TriangleSetup& s, std::int32_t id, TileState& st,
-                       const RasterOptions& options) {
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void rasterize_in_tile(
+    const TriangleSetup& s, std::int32_t id, TileState& st, const RasterOptions& options) {
   if (s.degenerate) return;
   const Tile& t = st.tile;
   const int x0 = std::max(s.bounds.x0, t.x0), x1 = std::min(s.bounds.x1, t.x1 - 1);

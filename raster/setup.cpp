@@ -5,7 +5,9 @@
 
 namespace rayster::raster {
 
-std::string to_string(FillRule rule) { return rule == FillRule::TopLeft ? "top-left" : "inclusive"; }
+std::string to_string(FillRule rule) {
+  return rule == FillRule::TopLeft ? "top-left" : "inclusive";
+}
 
 namespace {
 
@@ -25,8 +27,10 @@ PixelBounds pixel_bounds(const std::array<WindowVertex, 3>& v, int width, int he
   const vec3 &p0 = v[0].p_window, &p1 = v[1].p_window, &p2 = v[2].p_window;
   PixelBounds b;
   if (!std::isfinite(p0.x + p1.x + p2.x + p0.y + p1.y + p2.y)) return b;  // empty
-  const double x_min = std::min(std::min(p0.x, p1.x), p2.x), x_max = std::max(std::max(p0.x, p1.x), p2.x);
-  const double y_min = std::min(std::min(p0.y, p1.y), p2.y), y_max = std::max(std::max(p0.y, p1.y), p2.y);
+  const double x_min = std::min(std::min(p0.x, p1.x), p2.x),
+               x_max = std::max(std::max(p0.x, p1.x), p2.x);
+  const double y_min = std::min(std::min(p0.y, p1.y), p2.y),
+               y_max = std::max(std::max(p0.y, p1.y), p2.y);
   // Centre x + 0.5 in [x_min, x_max]  <=>  x in [ceil(x_min - 0.5), floor(x_max - 0.5)]
   // (exact: a float minus 0.5 is exact in double).
   b.x0 = std::max(0, ceil_of(std::clamp(x_min - kPixelCenter, -1.0, double(width))));

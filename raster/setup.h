@@ -74,7 +74,7 @@ PixelBounds pixel_bounds(const std::array<WindowVertex, 3>& v, int width, int he
 struct TriangleSetup {
   TriangleRef ref;
   std::array<EdgeFunction, 3> edge;  // edge k runs from vertex k+1 to k+2, opposite vertex k
-  double area2 = 0.0;    // twice the signed area in image coordinates (> 0: clockwise on screen)
+  double area2 = 0.0;      // twice the signed area in image coordinates (> 0: clockwise on screen)
   bool degenerate = true;  // zero area (or not finite): no fragments, as in OpenGL
   PixelBounds bounds;
   double ox = 0.0, oy = 0.0;  // the planes' origin: vertex 0's window x, y

@@ -31,28 +31,34 @@ std::size_t step_frame_count(std::size_t triangles, int every) {
 
 void check_steps(const StepsOptions& o, std::size_t triangles) {
   if (o.every < 1)
-    throw InputError("", "--every", fmt::format("must be at least 1 (triangles per frame), got {}", o.every));
+    throw InputError("", "--every",
+                     fmt::format("must be at least 1 (triangles per frame), got {}", o.every));
   const std::size_t frames = step_frame_count(triangles, o.every);
   if (frames > kMaxStepFrames) {
     const std::size_t need = (triangles + kMaxStepFrames - 1) / kMaxStepFrames;
-    throw InputError("", "--steps",
-                     fmt::format("{} triangles at --every {} make {} frames, more than the limit of "
-                                 "{}; use --every {} or more",
-                                 triangles, o.every, frames, kMaxStepFrames, need));
+    throw InputError(
+        "", "--steps",
+        fmt::format("{} triangles at --every {} make {} frames, more than the limit of "
+                    "{}; use --every {} or more",
+                    triangles, o.every, frames, kMaxStepFrames, need));
   }
   std::error_code ec;
   const fs::path dir(o.dir);
   if (o.dir.empty()) throw InputError("", "--steps", "the folder name is empty");
   if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) throw InputError(o.dir, "--steps", "exists and is not a folder");
-    if (access(dir.c_str(), W_OK) != 0) throw InputError(o.dir, "--steps", "folder is not writable");
+    if (!fs::is_directory(dir, ec))
+      throw InputError(o.dir, "--steps", "exists and is not a folder");
+    if (access(dir.c_str(), W_OK) != 0)
+      throw InputError(o.dir, "--steps", "folder is not writable");
     return;
   }
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
   if (!fs::is_directory(parent, ec))
-    throw InputError(o.dir, "--steps", fmt::format("cannot create: folder {} does not exist", parent.string()));
+    throw InputError(o.dir, "--steps",
+                     fmt::format("cannot create: folder {} does not exist", parent.string()));
   if (access(parent.c_str(), W_OK) != 0)
-    throw InputError(o.dir, "--steps", fmt::format("cannot create: folder {} is not writable", parent.string()));
+    throw InputError(o.dir, "--steps",
+                     fmt::format("cannot create: folder {} is not writable", parent.string()));
 }
 
 namespace {
@@ -70,8 +76,8 @@ class Labeller {
  public:
   bool draw(OIIO::ImageBuf& dst, int x, int y, const std::string& text, int size) {
     if (failed_) return false;
-    static const char* const kFonts[] = {"DejaVuSans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-                                         ""};
+    static const char* const kFonts[] = {"DejaVuSans",
+                                         "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", ""};
     const float white[3] = {1.0f, 1.0f, 1.0f};
     for (std::size_t i = font_; i < std::size(kFonts); ++i) {
       if (IBA::render_text(dst, x, y, text, size, kFonts[i], white)) {
@@ -139,11 +145,15 @@ OIIO::ImageBuf depth_image(const std::vector<float>& depth, int w, int h, const 
 }
 
 // The scale's labels: window depth and the eye depth it stands for.
-void label_scale(OIIO::ImageBuf& image, int h, const DepthScale& s, const Camera& cam, Labeller& labels) {
+void label_scale(OIIO::ImageBuf& image, int h, const DepthScale& s, const Camera& cam,
+                 Labeller& labels) {
   labels.draw(image, 4, h + 28,
-              fmt::format("bright: near, z {:.5f} (eye depth {:.4g})", s.lo, cam.eye_depth_from_window(s.lo)), 11);
+              fmt::format("bright: near, z {:.5f} (eye depth {:.4g})", s.lo,
+                          cam.eye_depth_from_window(s.lo)),
+              11);
   labels.draw(image, 4, h + 42,
-              fmt::format("dark: far, z {:.5f} (eye depth {:.4g}); grey: FAR", s.hi, cam.eye_depth_from_window(s.hi)),
+              fmt::format("dark: far, z {:.5f} (eye depth {:.4g}); grey: FAR", s.hi,
+                          cam.eye_depth_from_window(s.hi)),
               11);
 }
 
@@ -157,14 +167,17 @@ OIIO::ImageBuf thumbnail(const OIIO::ImageBuf& src, int tw, int th, OIIO::ROI fr
 }  // namespace
 
 // lecture 05: the z-buffer, triangle by triangle
-StepsResult write_steps(const Frame& frame, const RasterOptions& options, const StepsOptions& steps) {
+StepsResult write_steps(const Frame& frame, const RasterOptions& options,
+                        const StepsOptions& steps) {
   const int w = frame.width(), h = frame.height();
   std::error_code ec;
   fs::create_directory(steps.dir, ec);
-  if (!fs::is_directory(steps.dir, ec)) throw InputError(steps.dir, "--steps", "cannot create the folder");
+  if (!fs::is_directory(steps.dir, ec))
+    throw InputError(steps.dir, "--steps", "cannot create the folder");
 
   FrameGeometry g;
-  tbb::task_arena arena(frame.options.threads > 0 ? frame.options.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena(frame.options.threads > 0 ? frame.options.threads
+                                                  : tbb::task_arena::automatic);
   arena.execute([&] { bin_frame(frame, g); });  // stages 2-7, once
   const Bins& bins = g.bins;
   const std::size_t tiles = bins.tiles.size();
@@ -177,7 +190,8 @@ StepsResult write_steps(const Frame& frame, const RasterOptions& options, const 
       scale.lo = std::min(scale.lo, z);
       scale.hi = std::max(scale.hi, z);
     }
-  if (scale.lo >= scale.hi) scale = {std::max(0.0f, scale.lo - 1e-3f), std::min(1.0f, scale.hi + 1e-3f)};
+  if (scale.lo >= scale.hi)
+    scale = {std::max(0.0f, scale.lo - 1e-3f), std::min(1.0f, scale.hi + 1e-3f)};
 
   std::vector<std::unique_ptr<TileState>> state(tiles);
   for (std::size_t t = 0; t < tiles; ++t) {
@@ -230,7 +244,8 @@ StepsResult write_steps(const Frame& frame, const RasterOptions& options, const 
     const int columns = std::min<int>(8, int(thumbs.size()));
     const int rows = (int(thumbs.size()) + columns - 1) / columns;
     const int pad = 6, label = 16, cw = tw + pad, ch = label + 2 * th + pad;
-    OIIO::ImageBuf sheet_image(OIIO::ImageSpec(columns * cw + pad, rows * ch + pad, 3, OIIO::TypeDesc::FLOAT));
+    OIIO::ImageBuf sheet_image(
+        OIIO::ImageSpec(columns * cw + pad, rows * ch + pad, 3, OIIO::TypeDesc::FLOAT));
     const float grey[3] = {0.2f, 0.2f, 0.2f};
     IBA::fill(sheet_image, grey);
     for (std::size_t i = 0; i < thumbs.size(); ++i) {

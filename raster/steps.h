@@ -42,6 +42,7 @@ struct StepsResult {
   bool labels = true;  // false when no font was found for the scale labels
 };
 // Renders and writes every frame and the contact sheet (call check_steps first).
-StepsResult write_steps(const Frame& frame, const RasterOptions& options, const StepsOptions& steps);
+StepsResult write_steps(const Frame& frame, const RasterOptions& options,
+                        const StepsOptions& steps);
 
 }  // namespace rayster::raster

@@ -26,9 +26,9 @@ struct NdcVertex {
 };
 
 struct WindowVertex {
-  vec3 p_window{0.0f};   // image x, y (pixel centres at +0.5, y down) and depth in [0, 1]
-  float inv_w = 0.0f;    // 1 / eye depth
-  vec3 weights{0.0f};    // barycentric weights of the original triangle's vertices
+  vec3 p_window{0.0f};  // image x, y (pixel centres at +0.5, y down) and depth in [0, 1]
+  float inv_w = 0.0f;   // 1 / eye depth
+  vec3 weights{0.0f};   // barycentric weights of the original triangle's vertices
 };
 
 // Stage 4: p_ndc = p_clip.xyz / p_clip.w.
@@ -38,7 +38,8 @@ WindowVertex viewport(const Camera& camera, const NdcVertex& v);
 
 // Both at once, as the per-vertex pass runs them: (x, y, z window, 1/w).
 inline vec4 window_and_inv_w(const Camera& camera, const vec4& p_clip) {
-  const WindowVertex w = viewport(camera, perspective_divide({glm::dvec4(p_clip), glm::dvec3(0.0)}));
+  const WindowVertex w =
+      viewport(camera, perspective_divide({glm::dvec4(p_clip), glm::dvec3(0.0)}));
   return vec4(w.p_window, w.inv_w);
 }
 

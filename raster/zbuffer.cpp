@@ -38,8 +38,8 @@ Hit resolve_hit(const ResolveSetup& s, Interpolation interp, int x, int y) {
 // Runs shorter than this are resolved pixel by pixel (resolve_hit), longer ones in a vector loop.
 constexpr int kShortRun = 4;
 
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
-void resolve_tile(const TileState& state, Interpolation interp, HitBuffer& hits) {
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void resolve_tile(
+    const TileState& state, Interpolation interp, HitBuffer& hits) {
   const Tile& t = state.tile;
   const bool perspective = interp == Interpolation::Perspective;
   for (int y = t.y0; y < t.y1; ++y) {

@@ -60,8 +60,9 @@ struct TileState {
   Tile tile{0, 0, 0, 0};
   alignas(64) float depth[kPixels];          // window depth, cleared to kDepthClear
   alignas(64) std::int32_t winner[kPixels];  // index into `drawn`; -1: background
-  alignas(64) std::uint16_t coverage[kPixels];  // fragments per pixel (RasterOptions::count_coverage)
-  std::vector<ResolveSetup> drawn;            // in submission order
+  alignas(
+      64) std::uint16_t coverage[kPixels];  // fragments per pixel (RasterOptions::count_coverage)
+  std::vector<ResolveSetup> drawn;          // in submission order
   HitBuffer hits;  // stage 10's output for the tile, when it is shaded straight away
   int local_index(int x, int y) const { return (y - tile.y0) * kSide + (x - tile.x0); }
 

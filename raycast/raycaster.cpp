@@ -25,9 +25,9 @@ inline void packet_hits(const RTCRayHit16& packet, PacketHits& out) {
   const Hit background;
   for (int i = 0; i < kPacketSize; ++i) {
     const bool hit = !missed(packet, i);
-    out.depth[i] = hit ? packet.ray.tfar[i] : background.depth;  // t is the eye depth
+    out.depth[i] = hit ? packet.ray.tfar[i] : background.depth;              // t is the eye depth
     out.object[i] = hit ? std::int32_t(packet.hit.geomID[i]) : kBackground;  // geomID = objectID
-    out.prim[i] = hit ? std::int32_t(packet.hit.primID[i]) : kBackground;  // primID = triangle
+    out.prim[i] = hit ? std::int32_t(packet.hit.primID[i]) : kBackground;    // primID = triangle
     // lecture 06: the ray caster's weights, Embree's (u, v) on the 3D triangle
     // lecture 09: perspective-correct by nature
     out.b1[i] = hit ? packet.hit.u[i] : background.b1;  // Embree's u: the weight of vertex 1
@@ -51,8 +51,8 @@ inline void store_lanes(const PacketHits& h, int lane, int n, HitBuffer& hits, s
 // neighbouring pixels of the hit buffer (fewer where the tile's right edge cuts the block).
 // Built, like the fragment stage, for AVX-512, AVX2 and baseline SSE2: a packet's fields are
 // 16-lane vectors.
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), gnu::noinline]]
-void store_packet(const RTCRayHit16& packet, int x0, int y0, const Tile& tile, HitBuffer& hits) {
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), gnu::noinline]] void
+store_packet(const RTCRayHit16& packet, int x0, int y0, const Tile& tile, HitBuffer& hits) {
   PacketHits h;
   packet_hits(packet, h);
   const int columns = std::min(kPacketSide, tile.x1 - x0);
@@ -81,16 +81,16 @@ void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   // Seed: Send ray from eye point (COP), C, through P_ij into scene.
   // The camera scales the direction so that t is the eye depth, and clips t to [near, far]
   // exactly as the rasterizer's near and far planes do.
-  with_cast_rays(frame, [&](const auto& ray_of) {
-    trace_packets(scene.handle(), tile, ray_of, record);
-  });
+  with_cast_rays(frame,
+                 [&](const auto& ray_of) { trace_packets(scene.handle(), tile, ray_of, record); });
 }
 
 HitBuffer raycast(const EmbreeScene& scene) {
   const Frame& frame = scene.frame();
   HitBuffer hits(frame.width(), frame.height());
   parallel_for_tiles(make_tiles(frame.width(), frame.height(), kRaycastTileSize),
-                     frame.options.threads, [&](const Tile& tile) { trace_tile(scene, tile, hits); });
+                     frame.options.threads,
+                     [&](const Tile& tile) { trace_tile(scene, tile, hits); });
   return hits;
 }
 

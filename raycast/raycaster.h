@@ -11,15 +11,14 @@
 // This file is the only place the ray caster differs from the rasterizer.
 #pragma once
 
-#include <utility>
-
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "common/fragment_stage.h"
-#include "common/framebuffer_tile.h"
 #include "common/frame.h"
 #include "common/framebuffer.h"
+#include "common/framebuffer_tile.h"
 #include "common/hit.h"
 #include "common/progress.h"
 #include "common/tiles.h"
@@ -34,10 +33,10 @@ inline constexpr int kRaycastTileSize = 64;
 static_assert(kRaycastTileSize % kPacketSide == 0, "tiles are made of whole packets");
 
 struct RaycastOptions {
-  bool robust = false;     // --robust: RTC_SCENE_FLAG_ROBUST
-  bool progress = true;    // a progress line on a terminal for renders over a second
-  bool keep_hits = true;   // Raycaster::render keeps the image's visibility buffer (hits())
-  bool aovs = true;        // every AOV; false: the colour only (Framebuffer::has_aovs)
+  bool robust = false;    // --robust: RTC_SCENE_FLAG_ROBUST
+  bool progress = true;   // a progress line on a terminal for renders over a second
+  bool keep_hits = true;  // Raycaster::render keeps the image's visibility buffer (hits())
+  bool aovs = true;       // every AOV; false: the colour only (Framebuffer::has_aovs)
 };
 
 // The ray the render casts for pixel (x, y): Camera::pixel_ray (through the pixel centre,
@@ -66,8 +65,8 @@ void with_cast_rays(const Frame& frame, F&& f) {
 }
 
 // Finds the visible surface at every pixel of `tile` and writes it into `hits` (the image's
-// buffer, or one covering the tile: HitBuffer::cover): 4x4 packets through rtcIntersect16. A pixel's hit depends only on its packet, never
-// on the thread that traced it.
+// buffer, or one covering the tile: HitBuffer::cover): 4x4 packets through rtcIntersect16. A
+// pixel's hit depends only on its packet, never on the thread that traced it.
 void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits);
 
 // The visibility buffer of the whole image, tiles in parallel (frame.options.threads).

@@ -51,7 +51,7 @@ WarpedScene::~WarpedScene() {
 Hit WarpedScene::hit(unsigned geom, unsigned piece, float u, float v) const {
   const WarpedHitPoint p = warped_hit_point(meshes_[geom], piece, u, v);
   Hit hit;
-  hit.depth = float(p.depth);      // eye depth, from 1/w interpolated across the piece
+  hit.depth = float(p.depth);       // eye depth, from 1/w interpolated across the piece
   hit.object = std::int32_t(geom);  // geomID = objectID
   hit.prim = p.prim;                // the original triangle, not the piece
   hit.b1 = float(p.b1);             // perspective-correct weight of the triangle's vertex 1
@@ -59,11 +59,11 @@ Hit WarpedScene::hit(unsigned geom, unsigned piece, float u, float v) const {
   return hit;
 }
 
-#define RAYSTER_WARPED_TOTAL(name)                          \
-  std::size_t WarpedScene::name() const {                   \
-    std::size_t n = 0;                                      \
-    for (const WarpedMesh& mesh : meshes_) n += mesh.name;  \
-    return n;                                               \
+#define RAYSTER_WARPED_TOTAL(name)                         \
+  std::size_t WarpedScene::name() const {                  \
+    std::size_t n = 0;                                     \
+    for (const WarpedMesh& mesh : meshes_) n += mesh.name; \
+    return n;                                              \
   }
 RAYSTER_WARPED_TOTAL(triangles_kept)
 RAYSTER_WARPED_TOTAL(triangles_clipped)
@@ -97,9 +97,10 @@ void trace_tile_warped(const WarpedScene& scene, const Tile& tile, HitBuffer& hi
   // smallest eye depth, because the warp keeps the order along every ray.
   const auto record = [&](int x0, int y0, const RTCRayHit16& packet, const int* valid) {
     for_each_lane(x0, y0, valid, [&](int x, int y, int i) {
-      hits.set(x, y, missed(packet, i) ? Hit{}  // background
-                                       : scene.hit(packet.hit.geomID[i], packet.hit.primID[i],
-                                                   packet.hit.u[i], packet.hit.v[i]));
+      hits.set(x, y,
+               missed(packet, i) ? Hit{}  // background
+                                 : scene.hit(packet.hit.geomID[i], packet.hit.primID[i],
+                                             packet.hit.u[i], packet.hit.v[i]));
     });
   };
   trace_packets(scene.handle(), tile, ray_of, record);
@@ -121,10 +122,9 @@ Framebuffer render_warped(const WarpedScene& scene, const RaycastOptions& option
   RaycastOptions o = options;
   o.keep_hits = hits_out != nullptr;
   Raycaster raycaster;
-  raycaster.render_tiles(scene.frame(), o, "raycast --warped",
-                         [&](const Tile& tile, HitBuffer& hits) {
-                           trace_tile_warped(scene, tile, hits);
-                         });
+  raycaster.render_tiles(
+      scene.frame(), o, "raycast --warped",
+      [&](const Tile& tile, HitBuffer& hits) { trace_tile_warped(scene, tile, hits); });
   if (hits_out) *hits_out = raycaster.take_hits();
   return raycaster.take_framebuffer();
 }

@@ -7,7 +7,9 @@ namespace rayster::raycast {
 namespace {
 
 // Signed distance-like value to the near plane z_clip = -w_clip (>= 0: in front of it).
-double near_distance(const glm::dvec4& p_clip) { return p_clip.z + p_clip.w; }
+double near_distance(const glm::dvec4& p_clip) {
+  return p_clip.z + p_clip.w;
+}
 
 // The point where edge (inside -> outside) crosses the near plane. Always computed from the
 // inside vertex, whichever way the edge runs, so two triangles that share the edge get the very
@@ -22,7 +24,9 @@ WarpClipVertex crossing(const WarpClipVertex& in, double d_in, const WarpClipVer
 // Seed, "Warping space": the perspective divide, NDC = clip.xyz / clip.w, in double, rounded
 // to float once. Every vertex goes through this one function, so a mesh vertex and its copy in
 // a clipped piece land on bit-identical NDC positions.
-glm::vec3 divide(const glm::dvec4& p_clip) { return glm::vec3(glm::dvec3(p_clip) / p_clip.w); }
+glm::vec3 divide(const glm::dvec4& p_clip) {
+  return glm::vec3(glm::dvec3(p_clip) / p_clip.w);
+}
 
 }  // namespace
 
@@ -43,7 +47,8 @@ int clip_near(const std::array<WarpClipVertex, 3>& in, std::array<WarpClipVertex
     const int j = (i + 1) % 3;
     if (d[i] >= 0.0) out[n++] = in[i];
     if ((d[i] >= 0.0) != (d[j] >= 0.0))
-      out[n++] = d[i] >= 0.0 ? crossing(in[i], d[i], in[j], d[j]) : crossing(in[j], d[j], in[i], d[i]);
+      out[n++] =
+          d[i] >= 0.0 ? crossing(in[i], d[i], in[j], d[j]) : crossing(in[j], d[j], in[i], d[i]);
   }
   return n;
 }

@@ -26,9 +26,8 @@
 
 #include <array>
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "common/frame.h"
 
@@ -58,7 +57,7 @@ struct WarpedMesh {
   std::vector<float> w_clip;
   // The pieces Embree intersects (the Embree primIDs), in the mesh's winding order.
   std::vector<glm::uvec3> pieces;
-  std::vector<std::int32_t> prim;     // per piece: primID of the original triangle
+  std::vector<std::int32_t> prim;  // per piece: primID of the original triangle
   // Per piece: -1 when the piece is the original triangle itself (weights (1,0,0), (0,1,0),
   // (0,0,1) at its corners, the common case), else the index in `corner_weights` of the
   // weights of its three corners relative to the original triangle (3 consecutive entries).

@@ -15,7 +15,7 @@ mode="${1:-}"
 preset="${RAYSTER_PRESET:-release}"
 
 packages=(
-  cmake ninja-build g++ binutils pkg-config
+  cmake ninja-build g++ binutils pkg-config clang-format
   libembree-dev libtbb-dev libglm-dev libopenimageio-dev openimageio-tools catch2
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libfmt-dev
   fonts-dejavu-core
@@ -38,7 +38,10 @@ install_missing_packages() {
 
 build() {
   echo "== configuring and building (preset $preset)"
-  cmake --preset "$preset" >/dev/null
+  # CI builds with -Werror (RAYSTER_WERROR); a local build only warns.
+  local werror=()
+  [ -n "${CI:-}" ] && werror=(-DRAYSTER_WERROR=ON)
+  cmake --preset "$preset" "${werror[@]}" >/dev/null
   cmake --build --preset "$preset" -j "$(nproc)"
 }
 

@@ -47,6 +47,16 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
                    "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:rayster_common>,|>|$<JOIN:$<TARGET_OBJECTS:rayster_raster>,|>"
                    -DOBJDUMP=${RAYSTER_OBJDUMP} -DNM=${RAYSTER_NM}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_vectorized.cmake)
+  set_tests_properties("inner loops are vectorized (AVX-512 versions)" PROPERTIES LABELS perf)
+endif()
+
+# Every C++ source file is formatted with the repository's .clang-format (Debian's clang-format).
+find_program(RAYSTER_CLANG_FORMAT clang-format)
+if(RAYSTER_CLANG_FORMAT)
+  add_test(NAME "sources are clang-formatted"
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${RAYSTER_CLANG_FORMAT}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 endif()
 
 # Every scene file has its entry in scenes/README.md (and no entry names a missing file).

@@ -5,7 +5,6 @@
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -68,7 +67,8 @@ inline Run run_rayster(const TempDir& dir, const std::string& args) {
 // Regular files below `dir`.
 inline int files_in(const fs::path& dir) {
   int n = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) n += entry.is_regular_file() ? 1 : 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    n += entry.is_regular_file() ? 1 : 0;
   return n;
 }
 

@@ -21,8 +21,8 @@ CameraSettings tilted_camera() {
 TEST_CASE("a world point projected to pixel (x, y) lies on that pixel's ray at t = its eye depth",
           "[camera]") {
   const Camera camera(tilted_camera(), 320, 200);
-  const vec3 points[] = {{0, 0, 0}, {1.5f, -0.5f, 0.5f}, {-2, 1, -3}, {0.3f, 2.2f, 1.7f},
-                         {-1, -1, 2}};
+  const vec3 points[] = {
+      {0, 0, 0}, {1.5f, -0.5f, 0.5f}, {-2, 1, -3}, {0.3f, 2.2f, 1.7f}, {-1, -1, 2}};
   for (vec3 p_world : points) {
     const vec3 p_window = camera.project(p_world);
     REQUIRE(p_window.x > 0);

@@ -3,7 +3,6 @@
 // the tie classes, and without one, by the image-based rules), the colour statistics, the
 // gate, the per-term decomposition and the mutation catalogue.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -40,7 +39,8 @@ namespace {
 //     which is pixel column 4's centre line
 constexpr int kSize = 8;
 
-Object make_object(const std::string& name, std::vector<vec3> positions, std::vector<uvec3> triangles) {
+Object make_object(const std::string& name, std::vector<vec3> positions,
+                   std::vector<uvec3> triangles) {
   Object o;
   o.name = name;
   o.mesh.positions = std::move(positions);
@@ -66,11 +66,11 @@ Scene test_scene() {
   s.objects.push_back(make_object(
       "quad", {p00, p10, p01, p10, p11, p01, p11, vec3(1.75f, 1.25f, z), vec3(1.75f, 1.75f, z)},
       {uvec3(0, 1, 2), uvec3(3, 4, 5), uvec3(6, 7, 8)}));
-  s.objects.push_back(make_object("wall",
-                                  {vec3(-4, -4, -3), vec3(-0.25f, -4, -3), vec3(-0.25f, 4, -3), vec3(-4, 4, -3)},
-                                  {uvec3(0, 1, 2), uvec3(0, 2, 3)}));
-  s.objects.push_back(make_object("slope", {vec3(-0.75f, -2, -1), vec3(1.25f, -2, -3), vec3(0.25f, 2, -2)},
-                                  {uvec3(0, 1, 2)}));
+  s.objects.push_back(make_object(
+      "wall", {vec3(-4, -4, -3), vec3(-0.25f, -4, -3), vec3(-0.25f, 4, -3), vec3(-4, 4, -3)},
+      {uvec3(0, 1, 2), uvec3(0, 2, 3)}));
+  s.objects.push_back(make_object(
+      "slope", {vec3(-0.75f, -2, -1), vec3(1.25f, -2, -3), vec3(0.25f, 2, -2)}, {uvec3(0, 1, 2)}));
   return s;
 }
 
@@ -113,7 +113,9 @@ void set(Framebuffer& fb, int x, int y, int object, int prim, float depth) {
   fb.color[i] = object < 0 ? vec4(0.0f) : vec4(0.5f, 0.5f, 0.5f, 1.0f);
 }
 
-Detail at(const Classification& c, int x, int y) { return c.detail[std::size_t(y) * std::size_t(c.width) + std::size_t(x)]; }
+Detail at(const Classification& c, int x, int y) {
+  return c.detail[std::size_t(y) * std::size_t(c.width) + std::size_t(x)];
+}
 
 RenderOptions options() {
   RenderOptions o;
@@ -128,7 +130,8 @@ TEST_CASE("clipping keeps the part of a triangle in front of the near plane", "[
   const Camera camera(scene.camera, kSize, kSize);
   auto clip = [&](vec3 p_eye) { return dvec4(camera.projection() * vec4(p_eye, 1.0f)); };
   // In front: three corners, where the viewport puts them.
-  const dvec4 front[3] = {clip({-1.25f, -1.25f, -2}), clip({1.25f, -1.25f, -2}), clip({-1.25f, 1.25f, -2})};
+  const dvec4 front[3] = {clip({-1.25f, -1.25f, -2}), clip({1.25f, -1.25f, -2}),
+                          clip({-1.25f, 1.25f, -2})};
   const ImagePolygon t = clip_and_project(front, camera);
   REQUIRE(t.count == 3);
   CHECK(t.v[0].x == Approx(1.5));
@@ -142,7 +145,8 @@ TEST_CASE("clipping keeps the part of a triangle in front of the near plane", "[
   CHECK(clip_and_project(behind, camera).count == 0);
 }
 
-TEST_CASE("distances to segments and polygon boundaries, and inside for either winding", "[compare]") {
+TEST_CASE("distances to segments and polygon boundaries, and inside for either winding",
+          "[compare]") {
   CHECK(distance_to_segment({0, 1}, {-1, 0}, {1, 0}) == Approx(1.0));
   CHECK(distance_to_segment({3, 0}, {-1, 0}, {1, 0}) == Approx(2.0));  // past the end
   ImagePolygon square;
@@ -189,23 +193,24 @@ TEST_CASE("identical AOVs agree everywhere, background included", "[compare]") {
   CHECK(c.covered == 36 + 14);  // the quad, and the wall in columns 0-3 around it
 }
 
-TEST_CASE("every class and kind on the pixels where it belongs, checked against the scene", "[compare]") {
+TEST_CASE("every class and kind on the pixels where it belongs, checked against the scene",
+          "[compare]") {
   const Scene scene = test_scene();
   const Frame frame(scene, options());
   const SceneGeometry g(frame, kTolerances.position_rel);
   const Framebuffer a = framebuffer_of_truth();
   Framebuffer b = framebuffer_of_truth();
-  set(b, 3, 3, 0, 1, 2.0f);  // on the diagonal: T1 instead of T0
-  set(b, 6, 1, 0, 2, 2.0f);  // on the corner P11 (a: T1): T2, which shares only that corner
-  set(b, 5, 3, 0, 0, 2.0f);  // above the diagonal, two pixels off it: T0 instead of T1
-  set(b, 2, 5, 0, 2, 2.0f);  // T2, which has no corner in common with T0
+  set(b, 3, 3, 0, 1, 2.0f);        // on the diagonal: T1 instead of T0
+  set(b, 6, 1, 0, 2, 2.0f);        // on the corner P11 (a: T1): T2, which shares only that corner
+  set(b, 5, 3, 0, 0, 2.0f);        // above the diagonal, two pixels off it: T0 instead of T1
+  set(b, 2, 5, 0, 2, 2.0f);        // T2, which has no corner in common with T0
   set(b, 6, 4, -1, -1, INFINITY);  // on the quad's right edge (x = 6.5): background
-  set(b, 7, 4, 0, 1, 2.0f);  // right of the quad: b covers a pixel nobody should
-  set(b, 1, 4, 1, 0, 3.0f);  // on the quad's left edge: b sees the wall behind it
-  set(b, 2, 4, 1, 0, 3.0f);  // a pixel inside the quad: the wall cannot be in front
-  set(b, 4, 5, 2, 0, 2.0f);  // on the line where the slope crosses the quad: equal depth
-  set(b, 5, 4, 2, 0, 2.8f);  // the slope one column off the crossing, 0.8 further away
-  set(b, 3, 6, 0, 0, 2.1f);  // the same triangle 5% further away
+  set(b, 7, 4, 0, 1, 2.0f);        // right of the quad: b covers a pixel nobody should
+  set(b, 1, 4, 1, 0, 3.0f);        // on the quad's left edge: b sees the wall behind it
+  set(b, 2, 4, 1, 0, 3.0f);        // a pixel inside the quad: the wall cannot be in front
+  set(b, 4, 5, 2, 0, 2.0f);        // on the line where the slope crosses the quad: equal depth
+  set(b, 5, 4, 2, 0, 2.8f);        // the slope one column off the crossing, 0.8 further away
+  set(b, 3, 6, 0, 0, 2.1f);        // the same triangle 5% further away
   set(b, 4, 6, 0, 0, 2.0f * (1.0f + 1e-6f));  // ... and a float's worth further: equal
 
   const Classification c = classify(a, b, &g, kTolerances, 1);
@@ -269,10 +274,10 @@ TEST_CASE("a surface cut by the near plane has an outline where its depth is nea
 TEST_CASE("without a scene the ties follow the image-based rules", "[compare]") {
   const Framebuffer a = framebuffer_of_truth();
   Framebuffer b = framebuffer_of_truth();
-  set(b, 3, 3, 0, 1, 2.0f);  // T1 instead of T0 on the diagonal: both show both nearby
-  set(b, 2, 5, 0, 2, 2.0f);  // T2 appears nowhere near in a: a mismatch
+  set(b, 3, 3, 0, 1, 2.0f);        // T1 instead of T0 on the diagonal: both show both nearby
+  set(b, 2, 5, 0, 2, 2.0f);        // T2 appears nowhere near in a: a mismatch
   set(b, 6, 4, -1, -1, INFINITY);  // the quad's outline: background next door in a
-  set(b, 7, 4, 0, 1, 2.0f);  // coverage... but b's own neighbour (6, 4) is T1 in a: outline
+  set(b, 7, 4, 0, 1, 2.0f);        // coverage... but b's own neighbour (6, 4) is T1 in a: outline
   set(b, 4, 4, -1, -1, INFINITY);  // a hole in the middle of the quad: coverage
   const Classification c = classify(a, b, nullptr, kTolerances, 1);
   CHECK_FALSE(c.geometry_checked);
@@ -306,10 +311,10 @@ TEST_CASE("depths are equal within the relative tolerance, more on steep surface
 TEST_CASE("the colour statistics cover the agreeing pixels only", "[compare]") {
   Framebuffer a = framebuffer_of_truth();
   Framebuffer b = framebuffer_of_truth();
-  b.color[b.index(3, 5)].x += 0.01f;   // agreeing, over the bound (1/255)
-  b.color[b.index(5, 2)].y += 0.002f;  // agreeing, under it
-  set(b, 5, 3, 0, 0, 2.0f);            // not agreeing (another triangle) ...
-  b.color[b.index(5, 3)] = vec4(1.0f); // ... so its colour is not compared
+  b.color[b.index(3, 5)].x += 0.01f;    // agreeing, over the bound (1/255)
+  b.color[b.index(5, 2)].y += 0.002f;   // agreeing, under it
+  set(b, 5, 3, 0, 0, 2.0f);             // not agreeing (another triangle) ...
+  b.color[b.index(5, 3)] = vec4(1.0f);  // ... so its colour is not compared
   const Classification c = classify(a, b, nullptr, kTolerances, 1);
   const std::size_t agree = c.count(Detail::SameTriangle);
   ColorDifference d = color_difference(a, b, c, kTolerances, 1);
@@ -327,7 +332,8 @@ TEST_CASE("the colour statistics cover the agreeing pixels only", "[compare]") {
   CHECK(px[a.index(5, 3)] == 0.0f);  // not compared
 }
 
-TEST_CASE("the gate passes identical AOVs and fails on one mismatch or one bright pixel", "[compare]") {
+TEST_CASE("the gate passes identical AOVs and fails on one mismatch or one bright pixel",
+          "[compare]") {
   const Framebuffer a = framebuffer_of_truth();
   CompareInput in;
   in.a.fb = &a;
@@ -352,7 +358,8 @@ TEST_CASE("the gate passes identical AOVs and fails on one mismatch or one brigh
   in.b.fb = &bright;
   r = run_compare(in);
   CHECK_FALSE(r.agree);
-  const auto failed = std::count_if(r.checks.begin(), r.checks.end(), [](const Check& k) { return !k.pass; });
+  const auto failed =
+      std::count_if(r.checks.begin(), r.checks.end(), [](const Check& k) { return !k.pass; });
   CHECK(failed == 2);  // colour max and colour RMS
 }
 
@@ -405,13 +412,16 @@ TEST_CASE("re-shaded per-term colours add up to the rendered colour", "[compare]
   }
 }
 
-TEST_CASE("the mutation catalogue names each mutation once and sets only its renderer", "[compare]") {
+TEST_CASE("the mutation catalogue names each mutation once and sets only its renderer",
+          "[compare]") {
   std::set<std::string_view> names;
   for (const Mutation& m : mutation_catalogue()) {
     CHECK(names.insert(m.name).second);
     const MutatedOptions o = apply(&m, RenderOptions{}, raster::RasterOptions{});
-    const bool raycast_changed = o.raycast.mutations.pixel_corner_rays || o.raycast.mutations.no_near_clip;
-    const bool raster_changed = o.raster.interp != Interpolation::Perspective || !o.raster_only.depth_test;
+    const bool raycast_changed =
+        o.raycast.mutations.pixel_corner_rays || o.raycast.mutations.no_near_clip;
+    const bool raster_changed =
+        o.raster.interp != Interpolation::Perspective || !o.raster_only.depth_test;
     CHECK(raycast_changed == (m.renderer == "raycast"));
     CHECK(raster_changed == (m.renderer == "raster"));
   }
@@ -439,14 +449,16 @@ TEST_CASE("the negative suite runs every mutation of the catalogue", "[compare]"
   std::size_t listed = 0;
   for (const Mutation& m : mutation_catalogue()) {
     INFO(m.name);
-    CHECK(list.find(" " + std::string(m.name) + " ") != std::string::npos);
+    const std::string word = std::string(" ").append(m.name).append(" ");
+    CHECK(list.find(word) != std::string::npos);
     ++listed;
   }
   // ... and nothing else: one name per catalogue entry.
   CHECK(std::count(list.begin(), list.end(), ' ') == std::ptrdiff_t(listed) + 1);
 }
 
-TEST_CASE("a colour jump at one and the same point is a shading tie, at two points it is not", "[compare]") {
+TEST_CASE("a colour jump at one and the same point is a shading tie, at two points it is not",
+          "[compare]") {
   const Scene scene = test_scene();
   const Frame frame(scene, options());
   Framebuffer a = framebuffer_of_truth();
@@ -480,6 +492,6 @@ TEST_CASE("a colour jump at one and the same point is a shading tie, at two poin
   CHECK(r.color.stats.max == Approx(0.4).epsilon(1e-4));  // (3, 5) only: the tie is not compared
   CHECK(r.color.stats.max_at == ivec2(3, 5));
   CHECK_FALSE(r.agree);
-  REQUIRE(r.terms);  // the hits give the per-term maps too
+  REQUIRE(r.terms);                   // the hits give the per-term maps too
   CHECK(r.terms->names.size() == 2);  // emission and global ambient: the scene has no lights
 }

@@ -1,18 +1,16 @@
 // `rayster compare` as a student runs it: scene mode writes every map and both reports and
 // exits 0 when the renderers agree, a mutation makes it exit 1 with the expected class, file
 // mode reads AOVs made earlier, and bad input gets one message, exit code 2 and no report.
-#include <catch2/catch.hpp>
-
 #include <sys/wait.h>
 
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "common/image_io.h"
 #include "tests/cli_support.h"
@@ -23,21 +21,28 @@ namespace {
 
 using namespace rayster::testing;
 
-Run compare(const TempDir& dir, const std::string& args) { return run_rayster(dir, "compare " + args); }
+Run compare(const TempDir& dir, const std::string& args) {
+  return run_rayster(dir, "compare " + args);
+}
 
-std::string scene(const std::string& name) { return std::string(RAYSTER_SOURCE_DIR) + "/scenes/" + name; }
+std::string scene(const std::string& name) {
+  return std::string(RAYSTER_SOURCE_DIR) + "/scenes/" + name;
+}
 
 }  // namespace
 
-TEST_CASE("compare: a scene rendered both ways agrees, with every map and report written", "[compare][cli]") {
+TEST_CASE("compare: a scene rendered both ways agrees, with every map and report written",
+          "[compare][cli]") {
   const TempDir dir;
-  const Run run = compare(dir, scene("seed_block.json") + " --shading gouraud --size 64x48 --out " + (dir / "out"));
+  const Run run = compare(
+      dir, scene("seed_block.json") + " --shading gouraud --size 64x48 --out " + (dir / "out"));
   INFO(run.out << run.err);
   REQUIRE(run.exit_code == 0);
   CHECK(run.out.find("verdict: AGREE") != std::string::npos);
   CHECK(run.out.find("report.html") != std::string::npos);
-  for (const char* f : {"a.png", "b.png", "renders.png", "classes.png", "depth_diff.png", "color_diff.png",
-                        "terms.png", "raycast.exr", "raster.exr", "report.json", "report.html"})
+  for (const char* f :
+       {"a.png", "b.png", "renders.png", "classes.png", "depth_diff.png", "color_diff.png",
+        "terms.png", "raycast.exr", "raster.exr", "report.json", "report.html"})
     CHECK(fs::exists(dir / ("out/" + std::string(f))));
   const auto j = nlohmann::json::parse(read_text(dir / "out/report.json"));
   CHECK(j["verdict"] == "agree");
@@ -59,7 +64,8 @@ TEST_CASE("compare: a scene rendered both ways agrees, with every map and report
     CHECK(jf["geometry_checked"] == false);
     CHECK(jf["terms"]["available"] == false);
     CHECK_FALSE(fs::exists(dir / "files/terms.png"));
-    files = compare(dir, a + " " + b + " --scene " + scene("seed_block.json") + " --out " + (dir / "files"));
+    files = compare(
+        dir, a + " " + b + " --scene " + scene("seed_block.json") + " --out " + (dir / "files"));
     CHECK(files.exit_code == 0);
     jf = nlohmann::json::parse(read_text(dir / "files/report.json"));
     CHECK(jf["geometry_checked"] == true);
@@ -68,7 +74,8 @@ TEST_CASE("compare: a scene rendered both ways agrees, with every map and report
 
 TEST_CASE("compare: a mutation makes the gate fail with the class it expects", "[compare][cli]") {
   const TempDir dir;
-  const Run run = compare(dir, scene("overlap.json") + " --size 80x60 --mutate no-depth-test --out " + (dir / "out"));
+  const Run run = compare(
+      dir, scene("overlap.json") + " --size 80x60 --mutate no-depth-test --out " + (dir / "out"));
   INFO(run.out << run.err);
   CHECK(run.exit_code == 1);
   CHECK(run.out.find("verdict: DISAGREE") != std::string::npos);
@@ -78,7 +85,8 @@ TEST_CASE("compare: a mutation makes the gate fail with the class it expects", "
   CHECK(j["mutation"]["detected"] == true);
   CHECK(j["details"]["other_object"].get<int>() > 0);
   CHECK_FALSE(j["worst_pixels"].empty());
-  CHECK(j["worst_pixels"][0]["explain"][1].get<std::string>().find("--no-depth-test --explain") != std::string::npos);
+  CHECK(j["worst_pixels"][0]["explain"][1].get<std::string>().find("--no-depth-test --explain") !=
+        std::string::npos);
 }
 
 TEST_CASE("compare: bad input is refused with exit code 2 and no report", "[compare][cli]") {
@@ -116,7 +124,8 @@ TEST_CASE("compare: bad input is refused with exit code 2 and no report", "[comp
     const Run r = compare(dir, (dir / "a.exr") + " " + (dir / "b.exr") + out);
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("same size") != std::string::npos);
-    CHECK(compare(dir, (dir / "a.exr") + " " + (dir / "a.exr") + " --mutate affine" + out).exit_code == 2);
+    CHECK(compare(dir, (dir / "a.exr") + " " + (dir / "a.exr") + " --mutate affine" + out)
+              .exit_code == 2);
   }
   CHECK_FALSE(fs::exists(dir / "out/report.json"));
   // And the same empty AOVs compared with themselves agree.

@@ -25,7 +25,8 @@ Framebuffer halves() {
 
 }  // namespace
 
-TEST_CASE("gl agreement counts only pixels whose 3x3 neighbourhood is one triangle in both", "[compare]") {
+TEST_CASE("gl agreement counts only pixels whose 3x3 neighbourhood is one triangle in both",
+          "[compare]") {
   const Framebuffer a = halves();
   Framebuffer b = halves();
   // One pixel on the shared edge went to the other triangle (as GL's snapping may do).

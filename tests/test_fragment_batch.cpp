@@ -125,7 +125,8 @@ TEST_CASE("Gouraud vertex colours lit in runs match the scalar vertex shader", "
 TEST_CASE("transpose_8x8 turns 8 rows of 8 floats into 8 columns, at any offset",
           "[fragment_stage]") {
   float rows[64];
-  for (int j = 0; j < 64; ++j) rows[j] = float(100 * (j / 8) + j % 8);  // row r, column c: 100 r + c
+  for (int j = 0; j < 64; ++j)
+    rows[j] = float(100 * (j / 8) + j % 8);  // row r, column c: 100 r + c
   float columns[8][11];
   for (auto& column : columns) std::fill(std::begin(column), std::end(column), -1.0f);
   float* out[8];

@@ -6,7 +6,6 @@
 // One ctest per scene (tests/gl_agreement.cmake sets RAYSTER_GL_SCENE and RAYSTER_GL_SIZE),
 // so a new scene file is a new test. Built only with OSMesa (tests/CMakeLists.txt).
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <string>

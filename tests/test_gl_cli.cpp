@@ -2,17 +2,15 @@
 // against the scene's own triangles, projected with the common camera), --verbose names the
 // GL implementation, and bad input gets one message, exit code 2 and no files.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "common/camera.h"
 #include "common/hit.h"
 #include "common/image_io.h"
 #include "common/scene_loader.h"
-#include <nlohmann/json.hpp>
-
 #include "tests/cli_support.h"
 
 namespace {
@@ -23,7 +21,9 @@ using namespace rayster::testing;
 const std::string kOverlap = std::string(RAYSTER_SOURCE_DIR) + "/scenes/overlap.json";
 
 // Signed distance-like edge function of image point p against edge a -> b.
-double edge(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); }
+double edge(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
+  return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+}
 
 // How far (in pixels) p lies outside triangle abc (0 inside).
 double outside_px(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 p) {
@@ -43,7 +43,8 @@ double outside_px(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 p) {
 
 TEST_CASE("rayster gl's IDs name the triangle under each pixel of overlap.json", "[gl]") {
   TempDir dir;
-  const Run r = run_rayster(dir, "gl \"" + kOverlap + "\" --shading gouraud -o out.png --aov out.exr");
+  const Run r =
+      run_rayster(dir, "gl \"" + kOverlap + "\" --shading gouraud -o out.png --aov out.exr");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const Framebuffer fb = read_exr(dir / "out.exr");
@@ -58,7 +59,8 @@ TEST_CASE("rayster gl's IDs name the triangle under each pixel of overlap.json",
       const std::size_t i = fb.index(x, y);
       const int o = fb.object_id[i];
       if (o == kBackground) {
-        background_bad += fb.prim_id[i] != kBackground || !std::isinf(fb.z[i]) || fb.color[i].w != 0.0f;
+        background_bad +=
+            fb.prim_id[i] != kBackground || !std::isinf(fb.z[i]) || fb.color[i].w != 0.0f;
         continue;
       }
       REQUIRE(o >= 0);
@@ -81,7 +83,8 @@ TEST_CASE("rayster gl's IDs name the triangle under each pixel of overlap.json",
       // Eye depth at the pixel: where the pixel's ray meets the triangle's plane.
       const Ray ray = camera.pixel_ray(x, y);
       const glm::dvec3 n = glm::cross(p_world[1] - p_world[0], p_world[2] - p_world[0]);
-      const double tr = glm::dot(n, p_world[0] - glm::dvec3(ray.origin)) / glm::dot(n, glm::dvec3(ray.direction));
+      const double tr =
+          glm::dot(n, p_world[0] - glm::dvec3(ray.origin)) / glm::dot(n, glm::dvec3(ray.direction));
       if (std::abs(tr - fb.z[i]) > 1e-4 * tr + 0.01 * 0.05) ++depth_off;
       normal_bad += std::abs(glm::length(fb.normal[i]) - 1.0f) > 1e-4f;
     }
@@ -116,17 +119,20 @@ TEST_CASE("rayster gl refuses bad input with one message, exit 2 and no files", 
 TEST_CASE("rayster gl refuses a scene with more lights than GL has", "[gl]") {
   TempDir scenes("gl-lights");
   std::string lights;
-  for (int i = 0; i < 9; ++i) lights += std::string(i ? "," : "") + "{ \"position\": [0, 0, 1, 0] }";
+  for (int i = 0; i < 9; ++i)
+    lights += std::string(i ? "," : "") + "{ \"position\": [0, 0, 1, 0] }";
   {
     std::ofstream f(scenes / "nine.json");
-    f << "{ \"lights\": [" << lights << "], \"objects\": [ { \"shape\": { \"type\": \"cube\" } } ] }";
+    f << "{ \"lights\": [" << lights
+      << "], \"objects\": [ { \"shape\": { \"type\": \"cube\" } } ] }";
   }
   // The message names the file and the place, then the problem.
   check_refused("gl \"" + (scenes / "nine.json") + "\" -o out.png", "nine.json: /lights:");
   check_refused("gl \"" + (scenes / "nine.json") + "\" -o out.png", "GL_MAX_LIGHTS");
 }
 
-TEST_CASE("rayster compare --with-gl writes three pairwise reports and classifies GL's snapping", "[gl]") {
+TEST_CASE("rayster compare --with-gl writes three pairwise reports and classifies GL's snapping",
+          "[gl]") {
   TempDir dir;
   const std::string scene = std::string(RAYSTER_SOURCE_DIR) + "/scenes/seed_block.json";
   const Run r = run_rayster(dir, "compare \"" + scene + "\" --shading gouraud --with-gl --out out");
@@ -136,7 +142,8 @@ TEST_CASE("rayster compare --with-gl writes three pairwise reports and classifie
   REQUIRE(pairs["pairs"].size() == 3);
   CHECK(pairs["pairs"][0]["pair"] == "raycast-raster");
   for (const char* pair : {"raycast-gl", "raster-gl"}) {
-    const nlohmann::json rep = nlohmann::json::parse(read_text(dir.path / "out" / pair / "report.json"));
+    const nlohmann::json rep =
+        nlohmann::json::parse(read_text(dir.path / "out" / pair / "report.json"));
     CHECK(rep["verdict"] == "agree");
     REQUIRE(rep["known_differences"].size() >= 1);
     CHECK(rep["known_differences"][0]["key"] == "vertex_snapping");

@@ -1,9 +1,8 @@
 // Image I/O: the 8-bit rule, the AOV channels, atomic writes.
-#include <catch2/catch.hpp>
-
 #include <OpenImageIO/imagebuf.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
@@ -15,7 +14,8 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path fresh_dir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("rayster-test-" + name + "-" + std::to_string(getpid()));
+  fs::path dir =
+      fs::temp_directory_path() / ("rayster-test-" + name + "-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -30,7 +30,7 @@ TEST_CASE("8-bit values are round(clamp(c) * 255)", "[image]") {
   CHECK(to_8bit(1.0f) == 255);
   CHECK(to_8bit(-0.5f) == 0);
   CHECK(to_8bit(3.0f) == 255);
-  CHECK(to_8bit(0.5f) == 128);            // 127.5 rounds up
+  CHECK(to_8bit(0.5f) == 128);  // 127.5 rounds up
   CHECK(to_8bit(100.4f / 255.0f) == 100);
   CHECK(to_8bit(100.6f / 255.0f) == 101);
 }
@@ -53,7 +53,7 @@ TEST_CASE("the PNG holds the colour rounded to 8 bits, the EXR every AOV exactly
   CHECK(int(px[0]) == 64);   // 0.25 * 255 = 63.75
   CHECK(int(px[1]) == 128);  // 127.5
   CHECK(int(px[2]) == 255);
-  CHECK(int(px[3]) == 26);   // background 0.1 * 255 = 25.5
+  CHECK(int(px[3]) == 26);    // background 0.1 * 255 = 25.5
   CHECK(int(px[15]) == 255);  // pixel 5 clamped
   CHECK(int(px[16]) == 0);
   CHECK(int(px[17]) == 77);  // 76.5

@@ -2,11 +2,9 @@
 // Pipeline"): one vertex followed through every space, against the matrices worked out here
 // with GLM from the scene's own camera and transform.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "common/camera.h"
 #include "common/scene_loader.h"
@@ -23,13 +21,15 @@ const std::string kNearCrossing = std::string(RAYSTER_TEST_DIR) + "/../scenes/ne
 void check_close(const nlohmann::json& got, const glm::dvec4& want, int n) {
   REQUIRE(got.is_array());
   REQUIRE(int(got.size()) == n);
-  for (int i = 0; i < n; ++i) CHECK(got[i].get<double>() == Approx(want[i]).margin(1e-5).epsilon(1e-5));
+  for (int i = 0; i < n; ++i)
+    CHECK(got[i].get<double>() == Approx(want[i]).margin(1e-5).epsilon(1e-5));
 }
 
 }  // namespace
 
-TEST_CASE("rayster info --vertex follows one vertex through object, world, eye, clip, NDC and window",
-          "[info][cli]") {
+TEST_CASE(
+    "rayster info --vertex follows one vertex through object, world, eye, clip, NDC and window",
+    "[info][cli]") {
   TempDir dir;
   const Run r = run_rayster(dir, "info " + kWarpRow + " --vertex near_box:19 --json");
   INFO(r.err);
@@ -63,7 +63,8 @@ TEST_CASE("rayster info --vertex follows one vertex through object, world, eye, 
   const Run t = run_rayster(dir, "info " + kWarpRow + " --vertex 1:19");
   REQUIRE(t.exit_code == 0);
   std::size_t at = 0;
-  for (const char* row : {"\n  object ", "\n  world ", "\n  eye ", "\n  clip ", "\n  NDC ", "\n  window "}) {
+  for (const char* row :
+       {"\n  object ", "\n  world ", "\n  eye ", "\n  clip ", "\n  NDC ", "\n  window "}) {
     const std::size_t found = t.out.find(row, at);
     INFO(row << "\n" << t.out);
     CHECK(found != std::string::npos);
@@ -83,7 +84,8 @@ TEST_CASE("rayster info --vertex says a vertex behind the eye has no NDC", "[inf
   CHECK(j["window"].is_null());
 }
 
-TEST_CASE("rayster info --geometry writes every triangle and vertex in every space", "[info][cli]") {
+TEST_CASE("rayster info --geometry writes every triangle and vertex in every space",
+          "[info][cli]") {
   TempDir dir;
   const Run r = run_rayster(dir, "info " + kWarpRow + " --geometry geo.json");
   INFO(r.err);
@@ -99,12 +101,13 @@ TEST_CASE("rayster info --geometry writes every triangle and vertex in every spa
   CHECK(j["camera"]["near"] == Approx(scene.camera.near));
 }
 
-TEST_CASE("rayster info --vertex refuses a bad OBJECT:INDEX with one message and exit 2", "[info][cli]") {
-  for (const auto& [args, phrase] : std::vector<std::pair<std::string, std::string>>{
-           {"--vertex nosuch:0", "no object named"},
-           {"--vertex near_box:99999", "vertex index"},
-           {"--vertex near_box", "OBJECT:INDEX"},
-           {"--vertex near_box:-1", "vertex index"}}) {
+TEST_CASE("rayster info --vertex refuses a bad OBJECT:INDEX with one message and exit 2",
+          "[info][cli]") {
+  for (const auto& [args, phrase] :
+       std::vector<std::pair<std::string, std::string>>{{"--vertex nosuch:0", "no object named"},
+                                                        {"--vertex near_box:99999", "vertex index"},
+                                                        {"--vertex near_box", "OBJECT:INDEX"},
+                                                        {"--vertex near_box:-1", "vertex index"}}) {
     check_refused("info " + kWarpRow + " " + args, phrase);
   }
   TempDir dir;

@@ -3,7 +3,6 @@
 // test_scene_loader.cpp checks against the seed, line by line), so that lecture 10's
 // decomposition is the seed's own example.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "common/scene_loader.h"
@@ -28,10 +27,10 @@ TEST_CASE("scenes/seed_block.json holds the seed's glMaterial and glLight values
   const Light& a = block.lights[0];
   const Light& b = seed.lights[0];
   CHECK(a.name == b.name);
-  CHECK(a.ambient == b.ambient);    // La0
-  CHECK(a.diffuse == b.diffuse);    // Ld0
-  CHECK(a.specular == b.specular);  // Ls0
-  CHECK(a.position == b.position);  // pos0
+  CHECK(a.ambient == b.ambient);                              // La0
+  CHECK(a.diffuse == b.diffuse);                              // Ld0
+  CHECK(a.specular == b.specular);                            // Ls0
+  CHECK(a.position == b.position);                            // pos0
   CHECK(a.constant_attenuation == b.constant_attenuation);    // a0
   CHECK(a.linear_attenuation == b.linear_attenuation);        // b0
   CHECK(a.quadratic_attenuation == b.quadratic_attenuation);  // c0
@@ -46,10 +45,10 @@ TEST_CASE("scenes/seed_block.json holds the seed's glMaterial and glLight values
   for (const Object& object : block.objects) {
     const Material& m = block.materials.at(std::size_t(object.material));
     CHECK(m.name == ms.name);
-    CHECK(m.emission == ms.emission);  // ke
-    CHECK(m.ambient == ms.ambient);    // ka
-    CHECK(m.diffuse == ms.diffuse);    // kd
-    CHECK(m.specular == ms.specular);  // ks
+    CHECK(m.emission == ms.emission);    // ke
+    CHECK(m.ambient == ms.ambient);      // ka
+    CHECK(m.diffuse == ms.diffuse);      // kd
+    CHECK(m.specular == ms.specular);    // ks
     CHECK(m.shininess == ms.shininess);  // ns
     CHECK(m.texture == nullptr);
   }

@@ -8,16 +8,15 @@
 #include <cmath>
 #include <vector>
 
-#include "tests/check_near.h"
 #include "common/lighting.h"
 #include "common/lighting_equation.h"
+#include "tests/check_near.h"
 
 using namespace rayster;
 
 namespace {
 
 constexpr float kEps = 1e-5f;
-
 
 // A light fixed to the camera (eye frame), so the numbers below are eye-space numbers.
 Light eye_light(vec4 position) {

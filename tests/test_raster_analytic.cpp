@@ -2,9 +2,8 @@
 // computed in the test from the camera's own rays (Camera::pixel_ray) and plain ray/plane and
 // ray/triangle algebra: eye depth per pixel, perspective-correct versus affine interpolation,
 // and near- and far-plane clipping giving the pixels a ray caster would.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <optional>
 
@@ -41,7 +40,9 @@ Mesh triangles(std::vector<vec3> positions, std::vector<uvec3> tris) {
 }
 
 // A quad as two triangles (0 1 2), (0 2 3).
-Mesh quad(vec3 a, vec3 b, vec3 c, vec3 d) { return triangles({a, b, c, d}, {{0, 1, 2}, {0, 2, 3}}); }
+Mesh quad(vec3 a, vec3 b, vec3 c, vec3 d) {
+  return triangles({a, b, c, d}, {{0, 1, 2}, {0, 2, 3}});
+}
 
 struct RayHit {
   double t, b1, b2;  // ray parameter (eye depth) and barycentric weights of vertices 1, 2
@@ -65,7 +66,8 @@ std::optional<RayHit> intersect(const Ray& r, glm::dvec3 p0, glm::dvec3 p1, glm:
 glm::dvec3 blend(const Mesh& m, const Hit& h) {
   const uvec3& t = m.triangles[std::size_t(h.prim)];
   return (1.0 - double(h.b1) - double(h.b2)) * glm::dvec3(m.positions[t[0]]) +
-         double(h.b1) * glm::dvec3(m.positions[t[1]]) + double(h.b2) * glm::dvec3(m.positions[t[2]]);
+         double(h.b1) * glm::dvec3(m.positions[t[1]]) +
+         double(h.b2) * glm::dvec3(m.positions[t[2]]);
 }
 
 HitBuffer rasterize(const Scene& scene, Interpolation interp) {
@@ -115,8 +117,9 @@ TEST_CASE("a receding plane's depth at every pixel is the analytic eye depth", "
   CHECK(covered > 5000);
 }
 
-TEST_CASE("perspective-correct weights put a linear attribute exactly where the ray meets the plane",
-          "[raster]") {
+TEST_CASE(
+    "perspective-correct weights put a linear attribute exactly where the ray meets the plane",
+    "[raster]") {
   // The attribute: the world position itself, blended with the Hit's weights.
   const Scene scene = floor_scene();
   const Camera camera(scene.camera, scene.image.width, scene.image.height);
@@ -145,9 +148,9 @@ TEST_CASE("affine interpolation is exact on a plane facing the camera", "[raster
   CameraSettings cam;
   cam.eye = vec3(0.3f, -0.2f, 4.0f);
   cam.center = vec3(0.3f, -0.2f, 0.0f);
-  const Scene scene = scene_with(quad({-1.2f, -0.9f, 0.0f}, {1.4f, -1.1f, 0.0f}, {1.3f, 1.0f, 0.0f},
-                                      {-1.0f, 1.2f, 0.0f}),
-                                 cam, 128, 96);
+  const Scene scene = scene_with(
+      quad({-1.2f, -0.9f, 0.0f}, {1.4f, -1.1f, 0.0f}, {1.3f, 1.0f, 0.0f}, {-1.0f, 1.2f, 0.0f}), cam,
+      128, 96);
   const Camera camera(scene.camera, scene.image.width, scene.image.height);
   const HitBuffer perspective = rasterize(scene, Interpolation::Perspective);
   const HitBuffer affine = rasterize(scene, Interpolation::Affine);
@@ -186,9 +189,9 @@ void check_against_rays(const Scene& scene, double tolerance) {
       const Ray r = camera.pixel_ray(x, y);
       const std::optional<RayHit> a = intersect(r, p0, p1, p2);
       const bool ray_hit = a && a->margin >= 0.0 && a->t >= r.tnear && a->t <= r.tfar;
-      const bool close = a && (std::abs(a->margin) < tolerance ||
-                               std::abs(a->t - r.tnear) < tolerance * r.tnear ||
-                               std::abs(a->t - r.tfar) < tolerance * r.tfar);
+      const bool close =
+          a && (std::abs(a->margin) < tolerance || std::abs(a->t - r.tnear) < tolerance * r.tnear ||
+                std::abs(a->t - r.tfar) < tolerance * r.tfar);
       const Hit& h = hits.at(x, y);
       if (ray_hit == !h.background()) {
         ++agree;
@@ -224,13 +227,13 @@ TEST_CASE("a triangle crossing the near plane gives the pixels a ray caster woul
   cam.fovy = 60.0f;
   cam.near = 1.0f;
   cam.far = 100.0f;
-  const Scene scene = scene_with(triangles({{-2.0f, -1.0f, 0.5f}, {2.5f, -1.2f, -3.0f}, {0.3f, 1.5f, -6.0f}},
-                                           {{0, 1, 2}}),
-                                 cam, 160, 120);
+  const Scene scene = scene_with(
+      triangles({{-2.0f, -1.0f, 0.5f}, {2.5f, -1.2f, -3.0f}, {0.3f, 1.5f, -6.0f}}, {{0, 1, 2}}),
+      cam, 160, 120);
   {
     const Frame frame = make_frame(scene, RenderOptions{});
-    const raster::ClippedPolygon poly = raster::clip_triangle(
-        raster::assemble(frame, {0, 0}), raster::guard_band(frame.camera));
+    const raster::ClippedPolygon poly =
+        raster::clip_triangle(raster::assemble(frame, {0, 0}), raster::guard_band(frame.camera));
     CHECK((poly.clipped & raster::kNear) != 0);
     CHECK(poly.count == 4);
   }
@@ -243,9 +246,9 @@ TEST_CASE("a triangle crossing the far plane is cut where the ray caster's rays 
   cam.center = vec3(0.0f, 0.0f, -1.0f);
   cam.near = 0.5f;
   cam.far = 10.0f;
-  const Scene scene = scene_with(triangles({{-3.0f, -2.0f, -4.0f}, {3.0f, -1.5f, -4.5f}, {0.5f, 6.0f, -25.0f}},
-                                           {{0, 1, 2}}),
-                                 cam, 160, 120);
+  const Scene scene = scene_with(
+      triangles({{-3.0f, -2.0f, -4.0f}, {3.0f, -1.5f, -4.5f}, {0.5f, 6.0f, -25.0f}}, {{0, 1, 2}}),
+      cam, 160, 120);
   check_against_rays(scene, 1e-5);
 }
 
@@ -253,23 +256,25 @@ TEST_CASE("a triangle entirely behind the eye draws nothing", "[raster]") {
   CameraSettings cam;
   cam.eye = vec3(0.0f);
   cam.center = vec3(0.0f, 0.0f, -1.0f);
-  const Scene scene = scene_with(triangles({{-1.0f, -1.0f, 2.0f}, {1.0f, -1.0f, 2.0f}, {0.0f, 1.0f, 2.0f}},
-                                           {{0, 1, 2}}),
-                                 cam, 64, 48);
+  const Scene scene = scene_with(
+      triangles({{-1.0f, -1.0f, 2.0f}, {1.0f, -1.0f, 2.0f}, {0.0f, 1.0f, 2.0f}}, {{0, 1, 2}}), cam,
+      64, 48);
   const HitBuffer hits = rasterize(scene, Interpolation::Perspective);
   CHECK(std::all_of(hits.object.begin(), hits.object.end(),
                     [](std::int32_t object) { return object == kBackground; }));
 }
 
-TEST_CASE("a huge triangle reaching past the guard band still covers exactly the pixels of its rays",
-          "[raster]") {
+TEST_CASE(
+    "a huge triangle reaching past the guard band still covers exactly the pixels of its rays",
+    "[raster]") {
   // Vertices far outside the image and close to the eye: clipped against the guard band.
   CameraSettings cam;
   cam.eye = vec3(0.0f);
   cam.center = vec3(0.0f, 0.0f, -1.0f);
   cam.near = 0.01f;
-  const Scene scene = scene_with(triangles({{-500.0f, -3.0f, -1.0f}, {400.0f, -2.0f, -1.5f}, {0.2f, 0.3f, -2.0f}},
-                                           {{0, 1, 2}}),
-                                 cam, 160, 120);
+  const Scene scene =
+      scene_with(triangles({{-500.0f, -3.0f, -1.0f}, {400.0f, -2.0f, -1.5f}, {0.2f, 0.3f, -2.0f}},
+                           {{0, 1, 2}}),
+                 cam, 160, 120);
   check_against_rays(scene, 1e-5);
 }

@@ -1,18 +1,16 @@
 // `rayster raster` as a student runs it: outputs appear, --explain --json is one JSON document,
 // --threads does not change the image, and bad input gets one message, exit code 2 and no
 // files.
-#include <catch2/catch.hpp>
-
 #include <sys/wait.h>
 
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "tests/cli_support.h"
 
@@ -31,8 +29,10 @@ TEST_CASE("rayster raster writes the PNG and the AOV file", "[raster]") {
 
 TEST_CASE("rayster raster gives the same image for --threads 1 and 2", "[raster]") {
   TempDir dir;
-  REQUIRE(run_rayster(dir, "raster --size 200x150 --shading gouraud --threads 1 -o one.png").exit_code == 0);
-  REQUIRE(run_rayster(dir, "raster --size 200x150 --shading gouraud --threads 2 -o two.png").exit_code == 0);
+  REQUIRE(run_rayster(dir, "raster --size 200x150 --shading gouraud --threads 1 -o one.png")
+              .exit_code == 0);
+  REQUIRE(run_rayster(dir, "raster --size 200x150 --shading gouraud --threads 2 -o two.png")
+              .exit_code == 0);
   CHECK(read_text(dir.path / "one.png") == read_text(dir.path / "two.png"));
 }
 

@@ -1,9 +1,8 @@
 // Tier 1, fragment-exact: which pixels a triangle covers, worked out by hand (dyadic
 // coordinates, so every expected value is exact), through the rasterizer's own stages
 // (setup_triangle, then rasterize_in_tile on every 128x128 tile of the box, counting fragments).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -22,7 +21,7 @@ using namespace rayster::raster;
 
 namespace {
 
-using Pixel = std::pair<int, int>;  // (x, y), image coordinates
+using Pixel = std::pair<int, int>;      // (x, y), image coordinates
 using Coverage = std::map<Pixel, int>;  // fragments per pixel
 
 WindowTriangle window_triangle(vec2 a, vec2 b, vec2 c, int prim = 0) {
@@ -39,8 +38,8 @@ WindowTriangle window_triangle(vec2 a, vec2 b, vec2 c, int prim = 0) {
 }
 
 // Adds the fragments of each triangle (no depth test) to `coverage`.
-void rasterize(const std::vector<WindowTriangle>& triangles, int width, int height, Coverage& coverage,
-               FillRule rule = FillRule::TopLeft) {
+void rasterize(const std::vector<WindowTriangle>& triangles, int width, int height,
+               Coverage& coverage, FillRule rule = FillRule::TopLeft) {
   RasterOptions options;
   options.depth_test = false;
   options.count_coverage = true;
@@ -90,7 +89,8 @@ TEST_CASE("a small triangle covers the same pixels anywhere in its tile and acro
   // (each drawing its clipped part), and at the image's last columns.
   const vec2 a{0.75f, 0.75f}, b{4.25f, 0.75f}, c{0.75f, 4.25f};
   const int side = kBinTileSize, width = 2 * side, height = side + 8;
-  const int columns[] = {0, 5, 6, side - 9, side - 6, side - 4, side - 3, side - 2, side - 1, width - 4};
+  const int columns[] = {0,        5,        6,        side - 9, side - 6,
+                         side - 4, side - 3, side - 2, side - 1, width - 4};
   for (const int dx : columns) {
     for (const int dy : {0, side - 3}) {
       INFO("moved by " << dx << ", " << dy);
@@ -151,7 +151,8 @@ TEST_CASE("the inclusive rule gives a shared edge to both triangles (why a rule 
   }
 }
 
-TEST_CASE("two triangles sharing a slanted edge cover each pixel along it exactly once", "[raster]") {
+TEST_CASE("two triangles sharing a slanted edge cover each pixel along it exactly once",
+          "[raster]") {
   // A quad split along a diagonal with a slope that is not a simple ratio, over several tiles.
   const vec2 p0{3.1f, 2.7f}, p1{150.3f, 9.2f}, p2{141.8f, 97.4f}, p3{7.9f, 88.6f};
   Coverage c;
@@ -234,12 +235,14 @@ TEST_CASE("a sliver covers only the centres inside it", "[raster]") {
   //   AB: y = 2.25 + (x - 0.25) / 32   and   AC: y = 2.25 + 3 (x - 0.25) / 128.
   // The row of centres y = 2.5 is inside where AC < 2.5 < AB: 8.25 < x < 10.92, i.e. the
   // centres x = 8.5, 9.5, 10.5. No other row of centres meets the band [2.25, 2.75].
-  const auto pixels = covered(window_triangle({0.25f, 2.25f}, {16.25f, 2.75f}, {16.25f, 2.625f}), 32, 8);
+  const auto pixels =
+      covered(window_triangle({0.25f, 2.25f}, {16.25f, 2.75f}, {16.25f, 2.625f}), 32, 8);
   CHECK(pixels == std::set<Pixel>{{8, 2}, {9, 2}, {10, 2}});
 }
 
 TEST_CASE("a sliver between two rows of centres covers nothing", "[raster]") {
-  const auto pixels = covered(window_triangle({0.25f, 2.625f}, {30.25f, 2.875f}, {30.25f, 2.75f}), 32, 8);
+  const auto pixels =
+      covered(window_triangle({0.25f, 2.625f}, {30.25f, 2.875f}, {30.25f, 2.75f}), 32, 8);
   CHECK(pixels.empty());
 }
 
@@ -249,7 +252,8 @@ TEST_CASE("a zero-area triangle draws nothing, even through centres", "[raster]"
   CHECK(covered(t, 8, 8).empty());
 }
 
-TEST_CASE("a triangle smaller than a pixel covers the one centre it contains, or none", "[raster]") {
+TEST_CASE("a triangle smaller than a pixel covers the one centre it contains, or none",
+          "[raster]") {
   CHECK(covered(window_triangle({5.25f, 5.25f}, {5.75f, 5.25f}, {5.5f, 5.75f})) ==
         std::set<Pixel>{{5, 5}});
   CHECK(covered(window_triangle({5.0f, 5.0f}, {5.375f, 5.0f}, {5.0f, 5.375f})).empty());
@@ -272,7 +276,8 @@ TEST_CASE("the probe reports what the inner loop decided", "[raster]") {
   // probe_fragment (used by --explain) agrees with rasterize_in_tile at every pixel.
   const WindowTriangle t = window_triangle({3.1f, 70.2f}, {90.6f, 60.5f}, {40.3f, 120.9f});
   const auto pixels = covered(t, 128, 128);
-  const TriangleSetup s = setup_triangle(t, FillRule::TopLeft, Interpolation::Perspective, 128, 128);
+  const TriangleSetup s =
+      setup_triangle(t, FillRule::TopLeft, Interpolation::Perspective, 128, 128);
   for (int y = 50; y < 128; ++y)
     for (int x = 0; x < 100; ++x) {
       const FragmentProbe p = probe_fragment(s, tile_of(x, y, 128, 128), x, y);

@@ -1,9 +1,8 @@
 // Tier 3 and the tools around the pipeline: identical framebuffers for any thread count,
 // --no-depth-test's "last writer wins", --explain telling the render's own story, --steps.
-#include <catch2/catch.hpp>
-
 #include <tbb/global_control.h>
 
+#include <catch2/catch.hpp>
 #include <cstring>
 #include <filesystem>
 #include <random>
@@ -23,7 +22,8 @@ namespace {
 
 Framebuffer render_with_threads(const Scene& scene, RenderOptions options, int threads,
                                 const raster::RasterOptions& ro, HitBuffer* hits) {
-  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                  std::size_t(threads));
   options.threads = threads;
   const Frame frame = make_frame(scene, options);
   return raster::render(frame, ro, hits);
@@ -35,8 +35,9 @@ bool same_bytes(const AovArray<T>& a, const AovArray<T>& b) {
 }
 
 bool same_framebuffer(const Framebuffer& a, const Framebuffer& b) {
-  return same_bytes(a.color, b.color) && same_bytes(a.z, b.z) && same_bytes(a.object_id, b.object_id) &&
-         same_bytes(a.prim_id, b.prim_id) && same_bytes(a.normal, b.normal);
+  return same_bytes(a.color, b.color) && same_bytes(a.z, b.z) &&
+         same_bytes(a.object_id, b.object_id) && same_bytes(a.prim_id, b.prim_id) &&
+         same_bytes(a.normal, b.normal);
 }
 
 // Many small triangles overlapping in depth: spheres in a row, each partly behind the next.
@@ -58,7 +59,8 @@ struct TempDir {
   fs::path path;
   TempDir() {
     std::random_device rd;
-    path = fs::temp_directory_path() / ("rayster-raster-test-" + std::to_string(rd()) + std::to_string(rd()));
+    path = fs::temp_directory_path() /
+           ("rayster-raster-test-" + std::to_string(rd()) + std::to_string(rd()));
     fs::create_directories(path);
   }
   ~TempDir() {
@@ -158,7 +160,8 @@ TEST_CASE("explain refuses a pixel outside the image", "[raster]") {
   CHECK_THROWS_AS(raster::explain_pixel(frame, {}, ivec2(-1, 5)), InputError);
 }
 
-TEST_CASE("steps write one colour and one depth frame per N triangles and a contact sheet", "[raster]") {
+TEST_CASE("steps write one colour and one depth frame per N triangles and a contact sheet",
+          "[raster]") {
   Scene scene = default_scene();
   scene.image.width = 96;
   scene.image.height = 72;

@@ -204,9 +204,9 @@ TEST_CASE("AOV arrays are cache-line aligned, and those of megabytes start on a 
           "[fragment_stage]") {
   const auto address = [](const void* p) { return reinterpret_cast<std::uintptr_t>(p); };
   const Framebuffer small(37, 23, vec3(0.0f));
-  for (const void* p : {static_cast<const void*>(small.color.data()),
-                        static_cast<const void*>(small.z.data()),
-                        static_cast<const void*>(small.normal.data())}) {
+  for (const void* p :
+       {static_cast<const void*>(small.color.data()), static_cast<const void*>(small.z.data()),
+        static_cast<const void*>(small.normal.data())}) {
     CHECK(address(p) % 64 == 0);
   }
   const Framebuffer large(1280, 720, vec3(0.0f));  // colour 14.7 MB, Z 3.7 MB

@@ -5,18 +5,17 @@
 #include <memory>
 #include <vector>
 
-#include "tests/check_near.h"
 #include "common/flat.h"
 #include "common/gouraud.h"
 #include "common/phong.h"
 #include "common/shader_program.h"
+#include "tests/check_near.h"
 
 using namespace rayster;
 
 namespace {
 
 constexpr float kEps = 1e-5f;
-
 
 // One draw call's state: one eye-frame light, OpenGL's default light model. The Uniforms that
 // uniforms() returns point into this object: they follow later changes to its material and
@@ -318,6 +317,9 @@ TEST_CASE("the dispatchers run the program the shading mode names", "[shaders]")
   const VertexOut a = run_vertex_shader(ShadingMode::Flat, in, u);
   const VertexOut b = run_vertex_shader(ShadingMode::Flat, i1, u);
   const VertexOut c = run_vertex_shader(ShadingMode::Flat, i2, u);
-  CHECK(run_triangle_stage(ShadingMode::Flat, a.varyings, b.varyings, c.varyings, u).flat_color.w == 1.0f);
-  CHECK(run_triangle_stage(ShadingMode::Phong, a.varyings, b.varyings, c.varyings, u).flat_color.w == 0.0f);
+  CHECK(run_triangle_stage(ShadingMode::Flat, a.varyings, b.varyings, c.varyings, u).flat_color.w ==
+        1.0f);
+  CHECK(
+      run_triangle_stage(ShadingMode::Phong, a.varyings, b.varyings, c.varyings, u).flat_color.w ==
+      0.0f);
 }

@@ -10,16 +10,15 @@
 #include <string>
 #include <vector>
 
-#include "tests/check_near.h"
 #include "common/error.h"
 #include "common/texture.h"
+#include "tests/check_near.h"
 
 using namespace rayster;
 
 namespace {
 
 constexpr float kEps = 1e-6f;
-
 
 // A 2 x 2 texture, rows from the bottom (t = 0) up:
 //   top    (j = 1):  T01 = green           T11 = blue, alpha 0

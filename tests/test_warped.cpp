@@ -3,7 +3,6 @@
 // agreement with the perspective pinhole caster. The command-line agreement with both
 // renderers through `rayster compare` is tests/warped.cmake.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <string>
 
@@ -68,7 +67,7 @@ TEST_CASE("near clipping cuts off a vertex behind the eye into a quad on the nea
   for (int k = 2; k < 4; ++k) {
     const glm::dvec4& p = out[k].p_clip;
     CHECK(p.z + p.w == Approx(0.0).margin(1e-12));  // on the near plane z = -w
-    CHECK(p.w > 0.0);                                // in front of the eye: divisible
+    CHECK(p.w > 0.0);                               // in front of the eye: divisible
     CHECK(out[k].weights.x + out[k].weights.y + out[k].weights.z == Approx(1.0));
     const glm::dvec4 q = from_weights(tri, out[k].weights);
     for (int c = 0; c < 4; ++c) CHECK(q[c] == Approx(p[c]).margin(1e-12));
@@ -102,8 +101,7 @@ TEST_CASE("a shared edge clipped from either triangle gives the same new vertex"
   CHECK(out1[1].p_clip == out2[0].p_clip);  // bit-identical, so no crack between them
 }
 
-TEST_CASE("NDC barycentrics become perspective-correct: weights proportional to 1/w",
-          "[warped]") {
+TEST_CASE("NDC barycentrics become perspective-correct: weights proportional to 1/w", "[warped]") {
   // One whole triangle whose corners are at eye depths 1, 2 and 4. At its screen-space
   // centroid (u = v = 1/3) the surface weights are (1/1, 1/2, 1/4) / (7/4) and the eye
   // depth is 1 / ((1/1 + 1/2 + 1/4) / 3) = 12/7.
@@ -189,10 +187,10 @@ TEST_CASE("warped-space hits match the perspective ray caster's, hit for hit", "
         max_depth_rel = std::max(max_depth_rel, double(std::abs(a.depth - b.depth) / a.depth));
       }
     }
-    INFO("surface pixels " << surface << ", same triangle " << same << ", different "
-                           << different << ", max distance " << max_px
-                           << " px, max depth rel " << max_depth_rel << ", off the pixel centre: pinhole "
-                           << max_a << " px, warped " << max_w << " px");
+    INFO("surface pixels " << surface << ", same triangle " << same << ", different " << different
+                           << ", max distance " << max_px << " px, max depth rel " << max_depth_rel
+                           << ", off the pixel centre: pinhole " << max_a << " px, warped " << max_w
+                           << " px");
     CHECK(surface > frame.width() * frame.height() / 10);
     CHECK(different <= std::max(3, surface / 1000));
     CHECK(max_a < 1e-2);
