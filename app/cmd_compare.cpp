@@ -10,6 +10,10 @@
 //       file mode: compares two AOV files made earlier (by either renderer, or anything that
 //       writes DESIGN.md's channels); --scene lets the tie classes be checked against the
 //       scene's triangles (without it they follow the image-based rules).
+//   rayster compare [SCENE] --against IMAGE [--as raster|raycast] [--out DIR] [--shading ...]
+//                   [--size WxH] [--cull none|back]
+//       grading: IMAGE, made by another renderer (a student's), against Rayster's render of
+//       SCENE; verdict, diagnosis and worst pixels (compare/against.h, docs/grading.md).
 //   rayster compare --list-mutations
 //   rayster compare [SCENE] --out DIR --with-gl [...]
 //       scene mode with a third render by real OpenGL (app/gl_render.h, docs/gl.md): the ray
@@ -37,6 +41,7 @@
 #include "common/frame.h"
 #include "common/image_io.h"
 #include "common/scene_loader.h"
+#include "compare/against.h"
 #include "compare/compare.h"
 #include "compare/gl_agreement.h"
 #include "compare/gl_differences.h"
@@ -59,6 +64,8 @@ struct CompareArgs {
   std::string size;
   std::string cull = "none";
   std::string mutate;
+  std::string against;  // --against IMAGE
+  std::string as;       // --as raster|raycast
   int threads = 0;
   float color_scale = 0.0f;
   bool list_mutations = false;
@@ -335,11 +342,66 @@ void run_file_mode(const CompareArgs& args) {
   finish(args, in);
 }
 
+// --against IMAGE: Rayster renders the scene and grades IMAGE against it (compare/against.h).
+void run_against_mode(const CompareArgs& args) {
+  if (args.inputs.size() > 1 || (args.inputs.size() == 1 && is_exr(args.inputs[0])))
+    throw InputError("", "--against", "takes one SCENE (or none, for the built-in scene)");
+  if (!args.mutate.empty()) throw InputError("", "--mutate", "does not go with --against");
+  if (args.with_gl) throw InputError("", "--with-gl", "does not go with --against");
+  if (!args.scene.empty())
+    throw InputError("", "--scene", "does not go with --against: give the scene as the argument");
+  if (args.interp != "perspective")
+    throw InputError("", "--interp", "does not go with --against (Rayster renders correctly)");
+  RenderOptions options;
+  options.shading = parse_shading(args.shading.empty() ? "phong" : args.shading);
+  options.cull = parse_cull(args.cull);
+  options.threads = args.threads;
+  std::optional<ivec2> size;
+  if (!args.size.empty()) size = parse_size(args.size, "--size");
+  const std::string scene_path = args.inputs.empty() ? "" : args.inputs[0];
+  Scene scene = scene_path.empty() ? default_scene() : load_scene(scene_path);
+  if (size) {
+    scene.image.width = size->x;
+    scene.image.height = size->y;
+  }
+  const compare::GradedImage image = compare::read_graded_image(args.against);
+  if (image.fb.width != scene.image.width || image.fb.height != scene.image.height)
+    throw InputError(
+        args.against, "--against",
+        fmt::format("is {}x{} but the scene renders {}x{} (--size WxH renders "
+                    "another size)",
+                    image.fb.width, image.fb.height, scene.image.width, scene.image.height));
+  if (!args.out.empty()) prepare_output_folder(args.out);
+  const std::string renderer = args.as.empty() ? "raycast" : args.as;
+  const compare::Reference reference = compare::render_reference(scene, options, renderer);
+  const std::string shading = to_string(options.shading);
+  const std::string extra = (options.cull == CullMode::Back ? " --cull back" : std::string()) +
+                            (renderer == "raycast" ? " --robust" : "");
+  compare::GradeInput in;
+  in.reference = &reference;
+  in.image = &image;
+  in.scene = scene_path;
+  in.shading = shading;
+  in.as = args.as;
+  in.explain_base = render_command(renderer.c_str(), scene_path, shading, scene.image.width,
+                                   scene.image.height, extra);
+  in.render_mutated = [&](const compare::Mutation& m) {
+    return compare::render_reference(scene, options, renderer, &m).fb;
+  };
+  in.threads = args.threads;
+  const compare::GradeResult r = compare::grade(in);
+  if (!args.out.empty()) compare::write_grade(in, r, args.out);
+  if (!args.quiet) fmt::print("{}", compare::grade_text(in, r));
+  if (!r.pass) exit_disagree();
+}
+
 void run_compare_command(const CompareArgs& args) {
   if (args.list_mutations) {
     fmt::print("{}", compare::catalogue_text());
     return;
   }
+  if (!args.against.empty()) return run_against_mode(args);
+  if (!args.as.empty()) throw InputError("", "--as", "goes with --against IMAGE");
   parse_interp(args.interp);  // checked in both modes
   const std::size_t n = args.inputs.size();
   const std::size_t exr =
@@ -389,6 +451,14 @@ void add_compare_command(CLI::App& app) {
   cmd->add_flag("--with-gl", args->with_gl,
                 "Scene mode: also render with real OpenGL (OSMesa) and compare it with both "
                 "(DIR/raycast-gl/, DIR/raster-gl/, DIR/pairs.json; docs/gl.md)");
+  cmd->add_option("--against", args->against,
+                  "Grade IMAGE (PNG, EXR with or without Rayster's AOVs; another renderer's, a "
+                  "student's) against Rayster's render of SCENE: verdict, diagnosis, worst pixels "
+                  "(docs/grading.md)");
+  cmd->add_option("--as", args->as,
+                  "With --against: the kind of renderer that made IMAGE, raster or raycast "
+                  "(Rayster's reference and the diagnosis's words; default raycast)")
+      ->check(CLI::IsMember({"raster", "raycast"}));
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   cmd->callback([args] { run_compare_command(*args); });
 }
