@@ -30,6 +30,8 @@ endforeach()
 
 # The equivalence suite and the mutation catalogue (docs/compare.md).
 include(${CMAKE_CURRENT_SOURCE_DIR}/equivalence.cmake)
+# Rayster's mutations graded as students' images (docs/grading.md).
+include(${CMAKE_CURRENT_SOURCE_DIR}/grading.cmake)
 # OpenGL agrees with the rasterizer on every scene (only with OSMesa).
 if(RAYSTER_HAVE_GL)
   include(${CMAKE_CURRENT_SOURCE_DIR}/gl_agreement.cmake)
