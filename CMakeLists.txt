@@ -7,11 +7,14 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# bin/, share/rayster/, share/doc/rayster/ under CMAKE_INSTALL_PREFIX (lower-case, as Debian's)
+set(CMAKE_INSTALL_DOCDIR "share/doc/rayster" CACHE PATH "Documentation (DOCDIR)")
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Every dependency comes from Debian 12's packages (scripts/setup.sh installs them).
+# Every dependency comes from Debian 12's packages (scripts/bootstrap.sh installs them).
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(glm REQUIRED)
@@ -82,3 +85,31 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 add_subdirectory(lectures)  # the `figures` target and the lecture tests (lectures/README.md)
+
+# Installing (README.md, "Installing"): `cmake --install BUILD --prefix P` puts the program in
+# P/bin, the example scenes with their textures in P/share/rayster/scenes (the program finds
+# them there, common/data_dir.h), the docs and lecture notes in P/share/doc/rayster. app/ and
+# lectures/ install their own parts.
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rayster/scenes)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+
+# The Debian package: `cpack -G DEB` in the build folder makes rayster_VERSION_ARCH.deb, whose
+# Depends dpkg-shlibdeps computes from the libraries the program links (Embree, TBB,
+# OpenImageIO, fmt, OSMesa, ...), so `apt-get install ./rayster_*.deb` pulls them in.
+# tests/check_package.cmake builds and checks it (label package).
+set(CPACK_PACKAGE_NAME rayster)
+set(CPACK_PACKAGE_VENDOR "Rayster")
+set(CPACK_PACKAGE_CONTACT "Rayster maintainers <rayster@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "ray casting and z-buffer rasterization side by side, for teaching")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Rayster renders one scene with an Embree ray caster and a projective z-buffer rasterizer "
+    "that share everything else, and proves pixel by pixel that they agree. It grades "
+    "students' renderers against the same scenes (rayster compare --against).")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)

@@ -15,3 +15,4 @@ if(RAYSTER_HAVE_GL)
   target_link_libraries(rayster PRIVATE rayster_gl)  # defines RAYSTER_HAVE_GL
 endif()
 set_target_properties(rayster PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS rayster RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -37,6 +37,7 @@
 #include "app/commands.h"
 #include "app/gl_render.h"
 #include "app/render_cli.h"
+#include "common/data_dir.h"
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/image_io.h"
@@ -174,7 +175,7 @@ void run_scene_mode(const CompareArgs& args) {
   // Without a SCENE a mutation runs on the scene that demonstrates it (its catalogue entry).
   std::string scene_path = args.inputs.empty() ? "" : args.inputs[0];
   if (scene_path.empty() && mutation && !mutation->scene.empty()) {
-    scene_path = (fs::path(RAYSTER_SOURCE_DIR) / mutation->scene).string();
+    scene_path = data_path(mutation->scene).string();
     std::error_code ec;
     if (!fs::exists(scene_path, ec))
       throw InputError(

@@ -41,3 +41,9 @@ if(BUILD_TESTING)
                    markers ${RAYSTER_NOTES} ${CMAKE_CURRENT_SOURCE_DIR}/README.md)
   set_tests_properties("lecture code markers exist" PROPERTIES LABELS "lectures")
 endif()
+
+# Installed with the docs: the notes and their figures (share/doc/rayster/lectures/).
+file(GLOB RAYSTER_LECTURE_NOTES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.md)
+install(FILES ${RAYSTER_LECTURE_NOTES} DESTINATION ${CMAKE_INSTALL_DOCDIR}/lectures)
+install(DIRECTORY figures/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/lectures/figures
+        FILES_MATCHING PATTERN "*.png")

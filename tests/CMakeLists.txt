@@ -65,3 +65,15 @@ endif()
 add_test(NAME "scenes README has an entry for every scene"
          COMMAND ${CMAKE_COMMAND} -DSCENES=${PROJECT_SOURCE_DIR}/scenes
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scenes_readme.cmake)
+
+# The Debian package builds, names its dependencies and works unpacked (check_package.cmake).
+find_program(RAYSTER_DPKG_DEB dpkg-deb)
+if(RAYSTER_DPKG_DEB)
+  add_test(NAME "package: the .deb holds a working rayster"
+           COMMAND ${CMAKE_COMMAND} -DCPACK=${CMAKE_CPACK_COMMAND} -DDPKG_DEB=${RAYSTER_DPKG_DEB}
+                   -DBUILD=${PROJECT_BINARY_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/package
+                   -DVERSION=${PROJECT_VERSION}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_package.cmake)
+  set_tests_properties("package: the .deb holds a working rayster" PROPERTIES LABELS package
+                       TIMEOUT 600)
+endif()
