@@ -20,7 +20,8 @@ packages=(
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libfmt-dev
   fonts-dejavu-core
   libosmesa6-dev
-  python3-matplotlib python3-openimageio
+  python3-matplotlib python3-openimageio python3-jsonschema
+  dpkg-dev file
 )
 
 install_missing_packages() {

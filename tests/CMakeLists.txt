@@ -77,3 +77,10 @@ if(RAYSTER_DPKG_DEB)
   set_tests_properties("package: the .deb holds a working rayster" PROPERTIES LABELS package
                        TIMEOUT 600)
 endif()
+
+# docs/scene.schema.json matches the loader: every scene is valid, every bad scene that is a
+# schema violation is rejected (check_scene_schema.py; Debian's python3-jsonschema).
+add_test(NAME "scene schema accepts every scene and rejects the bad ones"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_schema.py)
+set_tests_properties("scene schema accepts every scene and rejects the bad ones" PROPERTIES
+                     LABELS schema)
