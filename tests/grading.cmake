@@ -7,6 +7,7 @@
 #                   other renderer's correct image must pass (exit 0) in all three forms; a
 #                   flipped image must fail with no catalogue diagnosis; an image of another
 #                   size is bad input (exit 2, both sizes named). check_grading.cmake.
+#   grading script  scripts/grade.sh on three submissions: the CSV's rows.
 #
 # oiiotool (Debian's openimageio-tools) converts the images as a student's program would
 # write them. The reports stay in the build tree: grading/NAME/*/against.json.
@@ -37,3 +38,12 @@ foreach(entry ${RAYSTER_GRADING})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_grading.cmake)
   set_tests_properties("grading ${mutation}" PROPERTIES LABELS "grading")
 endforeach()
+
+# scripts/grade.sh: a folder of submissions into grades.csv (check_grade_script.cmake).
+add_test(NAME "grading script grades a folder into a CSV"
+         COMMAND ${CMAKE_COMMAND} -DRAYSTER=$<TARGET_FILE:rayster>
+                 -DGRADE_SH=${PROJECT_SOURCE_DIR}/scripts/grade.sh
+                 -DSCENES=${PROJECT_SOURCE_DIR}/scenes
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/grading/script
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_grade_script.cmake)
+set_tests_properties("grading script grades a folder into a CSV" PROPERTIES LABELS "grading")
