@@ -88,9 +88,10 @@ add_subdirectory(lectures)  # the `figures` target and the lecture tests (lectur
 
 # Installing (README.md, "Installing"): `cmake --install BUILD --prefix P` puts the program in
 # P/bin, the example scenes with their textures in P/share/rayster/scenes (the program finds
-# them there, common/data_dir.h), the docs and lecture notes in P/share/doc/rayster. app/ and
+# them there, common/data_dir.h), the grading script in P/share/rayster/scripts, the docs and lecture notes in P/share/doc/rayster. app/ and
 # lectures/ install their own parts.
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rayster/scenes)
+install(PROGRAMS scripts/grade.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/rayster/scripts)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 

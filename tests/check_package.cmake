@@ -33,6 +33,7 @@ message(STATUS "package: ${debs}")
 must_succeed(${DPKG_DEB} -c ${debs})
 foreach(path ./usr/bin/rayster ./usr/share/rayster/scenes/default.json
              ./usr/share/rayster/scenes/overlap.json ./usr/share/rayster/scenes/textures/checker.png
+             ./usr/share/rayster/scripts/grade.sh
              ./usr/share/doc/rayster/README.md ./usr/share/doc/rayster/docs/grading.md
              ./usr/share/doc/rayster/lectures/01-ray-casting.md
              ./usr/share/doc/rayster/lectures/figures/01/render.png)
