@@ -68,6 +68,7 @@ struct CompareArgs {
   std::string against;  // --against IMAGE
   std::string as;       // --as raster|raycast
   int threads = 0;
+  std::string path = "fast";  // --path: which code renders both images
   float color_scale = 0.0f;
   bool list_mutations = false;
   bool quiet = false;
@@ -165,6 +166,7 @@ void run_scene_mode(const CompareArgs& args) {
   base.interp = parse_interp(args.interp);
   base.cull = parse_cull(args.cull);
   base.threads = args.threads;
+  base.path = parse_path(args.path);
   const compare::Mutation* mutation =
       args.mutate.empty() ? nullptr : &compare::find_mutation(args.mutate);
   std::optional<ivec2> size;
@@ -438,6 +440,10 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--size", args->size, "Scene mode: image size WxH, overriding the scene's");
   cmd->add_option("--cull", args->cull, "Back-face culling in both renderers: none or back")
       ->check(CLI::IsMember({"none", "back"}))
+      ->capture_default_str();
+  cmd->add_option("--path", args->path,
+                  "Scene mode: which code renders both images: fast (the default) or reference "
+                  "(the loops as the lectures write them)")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
       ->check(CLI::NonNegativeNumber);

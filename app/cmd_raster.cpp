@@ -1,6 +1,7 @@
 // cmd_raster.cpp: `rayster raster [SCENE] -o OUT.png [--aov OUT.exr] [--shading ...]
 // [--interp perspective|affine] [--size WxH] [--threads N] [--cull none|back]
-// [--no-depth-test] [--terms OUT.exr] [--explain X,Y [--json]] [--steps DIR [--every N]]`.
+// [--no-depth-test] [--terms OUT.exr] [--path fast|reference] [--counters [--json]]
+// [--explain X,Y [--json]] [--steps DIR [--every N]]`.
 //
 // The shared work (options, scene, outputs) is app/render_cli.h's; this file adds the
 // rasterizer's own options, renders, explains or writes the steps (raster/, docs/raster.md).
@@ -17,6 +18,7 @@
 #include "common/frame.h"
 #include "raster/explain.h"
 #include "raster/raster.h"
+#include "raster/reference.h"
 #include "raster/steps.h"
 
 namespace rayster::app {
@@ -63,18 +65,32 @@ void run_raster(RasterArgs& args) {
     else
       fmt::print("{}", raster::to_string(e, frame));
   }
-  if (!args.render.output.empty() || !args.terms.empty()) {
+  const bool reference = args.render.options.path == RenderPath::Reference;
+  if (!args.render.output.empty() || !args.terms.empty() || args.render.counters) {
     raster::RasterOptions render_options = options;
     render_options.keep_hits = !args.terms.empty();  // the visibility buffer, for --terms only
     render_options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
     raster::Rasterizer rasterizer(render_options);
-    const Framebuffer& fb = rasterizer.render(frame);
+    Framebuffer reference_fb;
+    HitBuffer reference_hits;
+    RenderCounters counters;
+    if (reference)
+      reference_fb = raster::render_reference(frame, render_options, &reference_hits,
+                                              args.render.counters ? &counters : nullptr);
+    const Framebuffer& fb = reference ? reference_fb : rasterizer.render(frame);
+    const HitBuffer& hits = reference ? reference_hits : rasterizer.hits();
     RenderArgs out = args.render;
     out.quiet = quiet;
     write_outputs(out, fb);
     if (!args.terms.empty()) {
-      write_terms_exr(frame, rasterizer.hits(), args.terms);
+      write_terms_exr(frame, hits, args.terms);
       if (!quiet) fmt::print("wrote {}\n", args.terms);
+    }
+    if (args.render.counters) {
+      if (args.render.json)
+        fmt::print("{}\n", to_json(counters, "raster").dump(2));
+      else
+        fmt::print("{}", to_string(counters, "raster"));
     }
   }
   if (!args.steps.empty()) {
@@ -97,6 +113,7 @@ void add_raster_command(CLI::App& app) {
       "drop z and draw\", keeping z for visibility): clip, divide, viewport, edge functions, "
       "z-buffer");
   add_render_options(*cmd, args->render);
+  add_path_options(*cmd, args->render);
   cmd->add_option("--interp", args->interp,
                   "How varyings are blended across a triangle: perspective (correct) or affine "
                   "(linear in screen space, the artifact the seed warns about)")

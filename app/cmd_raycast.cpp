@@ -1,6 +1,6 @@
 // cmd_raycast.cpp: `rayster raycast [SCENE] -o OUT.png [--aov OUT.exr] [--shading ...]
 // [--size WxH] [--threads N] [--cull none|back] [--robust] [--terms OUT.exr]
-// [--warped | --explain X,Y [--json]]`.
+// [--path fast|reference] [--counters [--json]] [--warped | --explain X,Y [--json]]`.
 //
 // The shared work (options, scene, outputs) is app/render_cli.h's; this file only builds the
 // Embree scene, renders or explains, and hands the framebuffer back.
@@ -16,6 +16,7 @@
 #include "raycast/embree_scene.h"
 #include "raycast/explain.h"
 #include "raycast/raycaster.h"
+#include "raycast/reference.h"
 #include "raycast/warped.h"
 
 namespace rayster::app {
@@ -39,6 +40,9 @@ void run_warped(RaycastArgs& args) {
                      "cannot be combined with --warped: explain the pixel with the perspective "
                      "caster (rayster raycast --explain X,Y) or the rasterizer (rayster raster "
                      "--explain X,Y), which --warped agrees with");
+  if (args.render.path != "fast" || args.render.counters)
+    throw InputError("", args.render.counters ? "--counters" : "--path",
+                     "cannot be combined with --warped (the warped caster has one path)");
   const Scene scene = prepare(args.render);
   if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
   const Frame frame = make_frame(scene, args.render.options);
@@ -79,17 +83,31 @@ void run_raycast(RaycastArgs& args) {
       fmt::print("{}", raycast::to_string(e, frame));
     }
   }
-  if (!args.render.output.empty() || !args.terms.empty()) {
+  const bool reference = args.render.options.path == RenderPath::Reference;
+  if (!args.render.output.empty() || !args.terms.empty() || args.render.counters) {
     raycast::RaycastOptions options;
     options.robust = args.robust;
     options.progress = !args.render.quiet && !args.render.json;
     options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
     HitBuffer hits;                           // the visibility buffer, kept only for --terms
-    const Framebuffer fb = raycast::render(embree, options, args.terms.empty() ? nullptr : &hits);
-    write_outputs(args.render, fb);
+    HitBuffer* keep = args.terms.empty() ? nullptr : &hits;
+    RenderCounters counters;
+    const Framebuffer fb =
+        reference ? raycast::render_reference(embree, options.aovs, keep,
+                                              args.render.counters ? &counters : nullptr)
+                  : raycast::render(embree, options, keep);
+    RenderArgs out = args.render;
+    out.quiet = args.render.quiet || args.render.json;
+    write_outputs(out, fb);
     if (!args.terms.empty()) {
       write_terms_exr(frame, hits, args.terms);
-      if (!args.render.quiet) fmt::print("wrote {}\n", args.terms);
+      if (!out.quiet) fmt::print("wrote {}\n", args.terms);
+    }
+    if (args.render.counters) {
+      if (args.render.json)
+        fmt::print("{}\n", to_json(counters, "raycast").dump(2));
+      else
+        fmt::print("{}", to_string(counters, "raycast"));
     }
   }
 }
@@ -103,6 +121,7 @@ void add_raycast_command(CLI::App& app) {
       "Ray casting (seed: \"For each pixel center P_ij: send ray from eye through P_ij, "
       "intersect ray with each object, select nearest intersection\"), with Embree");
   add_render_options(*cmd, args->render);
+  add_path_options(*cmd, args->render);
   cmd->add_flag("--robust", args->robust,
                 "Embree's robust mode (RTC_SCENE_FLAG_ROBUST): watertight (no ray slips through a "
                 "shared edge), 10-20% slower");

@@ -35,6 +35,17 @@ void add_render_options(CLI::App& cmd, RenderArgs& args) {
   cmd.add_flag("-q,--quiet", args.quiet, "Print nothing but errors");
 }
 
+void add_path_options(CLI::App& cmd, RenderArgs& args) {
+  cmd.add_option("--path", args.path,
+                 "Which code renders: fast (the default) or reference (the loop as the lecture "
+                 "writes it, one pixel at a time; the same hits, slower)")
+      ->capture_default_str();  // checked by parse_path: one message, exit 2
+  cmd.add_flag("--counters", args.counters,
+               "Count what the render did (rays, triangles set up, fragments tested and written, "
+               "depth-test failures, overdraw) and print it (JSON with --json); renders through "
+               "the reference path");
+}
+
 namespace {
 
 int parse_int(const std::string& text, const std::string& option, const std::string& what) {
@@ -103,17 +114,27 @@ Interpolation parse_interp(const std::string& text) {
   throw InputError("", "--interp", fmt::format("expected perspective or affine, got \"{}\"", text));
 }
 
+RenderPath parse_path(const std::string& text) {
+  if (text == "fast") return RenderPath::Fast;
+  if (text == "reference") return RenderPath::Reference;
+  throw InputError("", "--path", fmt::format("expected fast or reference, got \"{}\"", text));
+}
+
 Scene prepare(RenderArgs& args) {
   args.options.shading = parse_shading(args.shading);
+  args.options.path = parse_path(args.path);
+  if (args.counters) args.options.path = RenderPath::Reference;  // only it counts
   args.options.cull = parse_cull(args.cull);
   args.options.threads = args.threads;
   std::optional<ivec2> size;
   if (!args.size.empty()) size = parse_size(args.size, "--size");
   if (!args.explain.empty()) args.explain_pixel = parse_pixel(args.explain, "--explain");
-  if (args.json && !args.explain_pixel) throw InputError("", "--json", "goes with --explain X,Y");
-  if (args.output.empty() && !args.explain_pixel)
+  if (args.json && !args.explain_pixel && !args.counters)
+    throw InputError("", "--json", "goes with --explain X,Y or --counters");
+  if (args.output.empty() && !args.explain_pixel && !args.counters)
     throw InputError("", "-o",
-                     "an output image is required (-o OUT.png), unless --explain X,Y is given");
+                     "an output image is required (-o OUT.png), unless --explain X,Y or "
+                     "--counters is given");
 
   // Check every output before the (possibly long) render, so a bad path fails at once.
   if (!args.output.empty()) check_output(args.output, "-o", ".png", args.scene_path);

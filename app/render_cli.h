@@ -27,6 +27,8 @@ struct RenderArgs {
   std::string explain;  // "X,Y" ("" = no explain)
   bool json = false;
   bool quiet = false;
+  std::string path = "fast";  // --path fast|reference (raycast, raster)
+  bool counters = false;      // --counters (raycast, raster): through the reference path
 
   RenderOptions options;  // parsed from the strings above by prepare()
   std::optional<ivec2> explain_pixel;
@@ -35,6 +37,9 @@ struct RenderArgs {
 // Adds the shared options to a subcommand. `output_required`: -o must be given unless
 // --explain is (an explain run need not write an image).
 void add_render_options(CLI::App& cmd, RenderArgs& args);
+
+// --path fast|reference and --counters (the renderers with a reference path: raycast, raster).
+void add_path_options(CLI::App& cmd, RenderArgs& args);
 
 // Parses the option strings (throws InputError for bad values), loads the scene, applies
 // --size, checks the explain pixel against the image and that the outputs can be written.
@@ -50,5 +55,6 @@ ivec2 parse_pixel(const std::string& text, const std::string& option);
 ShadingMode parse_shading(const std::string& text);
 CullMode parse_cull(const std::string& text);
 Interpolation parse_interp(const std::string& text);
+RenderPath parse_path(const std::string& text);
 
 }  // namespace rayster::app

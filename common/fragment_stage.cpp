@@ -29,6 +29,26 @@ FragmentOut shade_hit(const Frame& frame, const Hit& hit) {
   return run_fragment_shader(frame.options.shading, fragment_inputs(frame, hit), object.uniforms);
 }
 
+// lecture 04: color <- shader(A, i, j), once per pixel
+Framebuffer shade_pixels(const Frame& frame, const HitBuffer& hits, bool aovs) {
+  Framebuffer fb(hits.width, hits.height, frame.scene->image.background, aovs);
+  for (int y = 0; y < hits.height; ++y) {
+    for (int x = 0; x < hits.width; ++x) {
+      const Hit hit = hits.at(x, y);
+      if (hit.background()) continue;  // the clear values stay
+      const FragmentOut out = shade_hit(frame, hit);
+      const std::size_t i = fb.index(x, y);
+      fb.color[i] = out.color;
+      if (!aovs) continue;
+      fb.z[i] = hit.depth;
+      fb.object_id[i] = hit.object;
+      fb.prim_id[i] = hit.prim;
+      fb.normal[i] = out.n_eye;
+    }
+  }
+  return fb;
+}
+
 namespace {
 
 // Whether the 16 values from p on all equal `id`: a vector compare, written with GCC's generic
@@ -325,7 +345,6 @@ void write_background(FramebufferTile& out, std::size_t begin, std::size_t end, 
 
 }  // namespace
 
-// lecture 04: color <- shader(A, i, j), once per pixel
 // (Built, like the lighting, for AVX-512, AVX2 and baseline SSE2: the blending and writing
 // loops inlined here vectorize with the machine's widest registers.)
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void shade_tile(

@@ -15,6 +15,12 @@ FragmentIn fragment_inputs(const Frame& frame, const Hit& hit);
 // The fragment shader's output at a (non-background) hit.
 FragmentOut shade_hit(const Frame& frame, const Hit& hit);
 
+// The fragment stage as it reads: every pixel shaded from its hit, one at a time (shade_hit),
+// into a framebuffer cleared to the background (with every AOV, or the colour only). The
+// reference renderers' (raster/reference.h, raycast/reference.h); shade_tile below is the
+// render's batched version of the same program.
+Framebuffer shade_pixels(const Frame& frame, const HitBuffer& hits, bool aovs = true);
+
 // Shades the pixels of `tile` from their hits and writes every AOV `fb` holds (all, or the
 // colour only), background pixels included (their clear values). The render path: fragments are
 // shaded in batches of one object (fragment_batch.h), which the compiler vectorizes; shade_hit is

@@ -22,4 +22,8 @@ std::string to_string(CullMode c) {
   return c == CullMode::None ? "none" : "back";
 }
 
+std::string to_string(RenderPath p) {
+  return p == RenderPath::Fast ? "fast" : "reference";
+}
+
 }  // namespace rayster

@@ -5,7 +5,7 @@
 
 namespace rayster {
 
-// Interpolation modes, named as the seed names them (DESIGN.md, "Interpolation modes").
+// Interpolation modes, named as the seed names them (docs/conventions.md, "Shading").
 enum class ShadingMode {
   Flat,     // one colour per triangle: face normal, lit once at the centroid
   Gouraud,  // "Old pipeline": the vertex shader lights each vertex; colours are interpolated
@@ -28,16 +28,23 @@ struct Mutations {
   bool no_near_clip = false;       // ray caster: rays start at the eye (tnear = 0), not at near
 };
 
+// Which code renders the image (--path): the fast one (tiles, packets, vectors; the default)
+// or the reference one, written as the lectures' slides read (raster/reference.cpp,
+// raycast/reference.cpp), which the tests prove gives the same hits.
+enum class RenderPath { Fast, Reference };
+
 struct RenderOptions {
   ShadingMode shading = ShadingMode::Phong;
   Interpolation interp = Interpolation::Perspective;
   CullMode cull = CullMode::None;
   int threads = 0;  // worker threads; 0 = one per core
+  RenderPath path = RenderPath::Fast;
   Mutations mutations;
 };
 
 std::string to_string(ShadingMode m);    // "flat", "gouraud", "phong"
 std::string to_string(Interpolation i);  // "perspective", "affine"
 std::string to_string(CullMode c);       // "none", "back"
+std::string to_string(RenderPath p);     // "fast", "reference"
 
 }  // namespace rayster

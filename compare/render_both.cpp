@@ -3,8 +3,10 @@
 #include <chrono>
 
 #include "raster/raster.h"
+#include "raster/reference.h"
 #include "raycast/embree_scene.h"
 #include "raycast/raycaster.h"
+#include "raycast/reference.h"
 
 namespace rayster::compare {
 
@@ -27,13 +29,18 @@ RenderedPair render_both(const Scene& scene, const MutatedOptions& options) {
     raycast::RaycastOptions ro;
     ro.robust = true;
     ro.progress = false;
-    out.raycast = raycast::render(embree, ro, &out.raycast_hits);
+    out.raycast = options.raycast.path == RenderPath::Reference
+                      ? raycast::render_reference(embree, true, &out.raycast_hits)
+                      : raycast::render(embree, ro, &out.raycast_hits);
   }
   out.raycast_seconds = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
   out.raster_frame = std::make_unique<Frame>(scene, options.raster);
-  out.raster = raster::render(*out.raster_frame, options.raster_only, &out.raster_hits);
+  out.raster =
+      options.raster.path == RenderPath::Reference
+          ? raster::render_reference(*out.raster_frame, options.raster_only, &out.raster_hits)
+          : raster::render(*out.raster_frame, options.raster_only, &out.raster_hits);
   out.raster_seconds = seconds_since(t0);
   return out;
 }

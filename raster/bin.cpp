@@ -20,10 +20,10 @@ using TileRect = FrameGeometry::TileRect;
 constexpr TileRect kNotBinned{1, 0, 0, 0};
 constexpr TileRect kClipped{0xFFFF, 0xFFFF, 0, 0};  // see chunk_pieces
 
-TileRect tile_rect(const PixelBounds& b) {
+TileRect tile_rect(const PixelBounds& b, int side) {
   if (b.empty()) return kNotBinned;
-  return {std::uint16_t(b.x0 / kBinTileSize), std::uint16_t(b.y0 / kBinTileSize),
-          std::uint16_t(b.x1 / kBinTileSize), std::uint16_t(b.y1 / kBinTileSize)};
+  return {std::uint16_t(b.x0 / side), std::uint16_t(b.y0 / side), std::uint16_t(b.x1 / side),
+          std::uint16_t(b.y1 / side)};
 }
 
 bool binned(const TileRect& r) {
@@ -31,10 +31,10 @@ bool binned(const TileRect& r) {
 }
 
 // Bounds of a triangle worth binning: not degenerate and covering some pixel centre's box.
-TileRect rect_of(const std::array<WindowVertex, 3>& v, int width, int height) {
+TileRect rect_of(const std::array<WindowVertex, 3>& v, int width, int height, int side) {
   const double area2 = signed_area2(v);
   if (!(area2 != 0.0 && std::isfinite(area2))) return kNotBinned;
-  return tile_rect(pixel_bounds(v, width, height));
+  return tile_rect(pixel_bounds(v, width, height), side);
 }
 
 WindowTriangle mesh_window_triangle(const FrameGeometry& g, const Frame& frame, TriangleRef ref) {
@@ -107,7 +107,7 @@ std::size_t FrameGeometry::sequence(BinEntry e) const {
   return first_triangle[e.object] + e.prim;
 }
 
-void bin_frame(const Frame& frame, FrameGeometry& g) {
+void bin_frame(const Frame& frame, FrameGeometry& g, int side) {
   const int width = frame.width(), height = frame.height();
   const std::size_t objects = frame.objects.size();
   g.band = guard_band(frame.camera);
@@ -139,9 +139,9 @@ void bin_frame(const Frame& frame, FrameGeometry& g) {
 
   // The tiles.
   Bins& bins = g.bins;
-  bins.tiles_x = (width + kBinTileSize - 1) / kBinTileSize;
-  bins.tiles_y = (height + kBinTileSize - 1) / kBinTileSize;
-  bins.tiles = make_tiles(width, height, kBinTileSize);
+  bins.tiles_x = (width + side - 1) / side;
+  bins.tiles_y = (height + side - 1) / side;
+  bins.tiles = make_tiles(width, height, side);
   const std::size_t tiles = bins.tiles.size();
   const std::size_t chunks = (g.triangle_count + kChunk - 1) / kChunk;
   g.rects.resize(g.triangle_count);
@@ -170,7 +170,7 @@ void bin_frame(const Frame& frame, FrameGeometry& g) {
       const std::uint16_t c0 = codes[index[0]], c1 = codes[index[1]], c2 = codes[index[2]];
       if (c0 & c1 & c2) return;               // all three outside one plane: trivially rejected
       if (!((c0 | c1 | c2) & kClipPlanes)) {  // trivially accepted: no clipping
-        rect = rect_of(mesh_window_triangle(g, frame, ref).v, width, height);
+        rect = rect_of(mesh_window_triangle(g, frame, ref).v, width, height, side);
         if (binned(rect)) add(rect);
         return;
       }
@@ -178,7 +178,7 @@ void bin_frame(const Frame& frame, FrameGeometry& g) {
       const ClippedPolygon poly = clip_to_window(frame, g.band, ref, fan);
       rect = kClipped;
       for (int i = 0; i < poly.triangle_count(); ++i) {
-        const TileRect r = rect_of(fan[i].v, width, height);
+        const TileRect r = rect_of(fan[i].v, width, height, side);
         if (!binned(r)) continue;
         pieces.push_back(fan[i]);
         piece_rects.push_back(r);

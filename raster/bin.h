@@ -23,6 +23,7 @@
 #include "raster/clip.h"
 #include "raster/options.h"
 #include "raster/setup.h"
+#include "raster/zbuffer.h"
 
 namespace rayster::raster {
 
@@ -36,7 +37,7 @@ inline constexpr std::uint32_t kPieceFlag = 0x80000000u;
 
 struct Bins {
   int tiles_x = 0, tiles_y = 0;
-  std::vector<Tile> tiles;           // row by row, kBinTileSize square (smaller at the edges)
+  std::vector<Tile> tiles;           // row by row, bin-size square (smaller at the edges)
   std::vector<std::uint32_t> begin;  // tiles.size() + 1 offsets into entries
   std::vector<BinEntry> entries;     // bin by bin, each in submission order
   std::span<const BinEntry> bin(std::size_t tile) const {
@@ -80,8 +81,9 @@ ClippedPolygon clip_to_window(const Frame& frame, const GuardBand& band, Triangl
 // Twice the signed area of a window triangle (as setup computes it).
 double signed_area2(const std::array<WindowVertex, 3>& v);
 
-// Stages 2-7 for the whole frame (TBB, in the caller's arena), into `g`.
-void bin_frame(const Frame& frame, FrameGeometry& g);
+// Stages 2-7 for the whole frame (TBB, in the caller's arena), into `g`, with tiles of
+// side x side pixels (at most kBinTileSize; RasterOptions::bin_size).
+void bin_frame(const Frame& frame, FrameGeometry& g, int side = kBinTileSize);
 
 // The bin tile containing pixel (x, y) of a width x height image.
 Tile tile_of(int x, int y, int width, int height);

@@ -93,7 +93,7 @@ RasterExplanation explain_pixel(const Frame& frame, const RasterOptions& options
       for (PieceAtPixel& piece : t.pieces) {
         const TriangleSetup& s = piece.setup;
         if (s.degenerate) continue;
-        piece.fragment = probe_fragment(s, e.tile, pixel.x, pixel.y);  // stage 8 at the pixel
+        piece.fragment = probe_fragment(s, pixel.x, pixel.y);  // stage 8 at the pixel
         const double sum = piece.fragment.e[0] + piece.fragment.e[1] + piece.fragment.e[2];
         for (int k = 0; k < 3; ++k) piece.screen_weights[k] = piece.fragment.e[k] / sum;
         for (int j = 0; j < 3; ++j)

@@ -26,6 +26,9 @@ struct RasterOptions {
   bool count_coverage = false;  // also count fragments per pixel (overdraw; tests)
   bool keep_hits = true;        // Rasterizer::render keeps the image's visibility buffer (hits())
   bool aovs = true;             // every AOV; false: the colour only (Framebuffer::has_aovs)
+  // The fast path's bin tiles: side x side pixels, a multiple of 8 up to 128 (kBinTileSize).
+  // No pixel depends on it (tests/test_raster_reference.cpp); only the speed does.
+  int bin_size = 128;
 };
 
 std::string to_string(FillRule rule);  // "top-left", "inclusive"

@@ -6,6 +6,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "common/fragment_stage.h"
 #include "common/framebuffer_tile.h"
@@ -35,7 +36,10 @@ struct Rasterizer::Scratch {
 };
 
 Rasterizer::Rasterizer(RasterOptions options)
-    : options_(options), scratch_(std::make_unique<Scratch>()) {}
+    : options_(options), scratch_(std::make_unique<Scratch>()) {
+  if (options_.bin_size < 8 || options_.bin_size > kBinTileSize || options_.bin_size % 8 != 0)
+    throw std::invalid_argument("RasterOptions::bin_size: a multiple of 8 up to 128");
+}
 Rasterizer::~Rasterizer() = default;
 
 const HitBuffer& Rasterizer::rasterize(const Frame& frame) {
@@ -61,7 +65,7 @@ void Rasterizer::run(const Frame& frame, bool shade) {
   tbb::task_arena arena(frame.options.threads > 0 ? frame.options.threads
                                                   : tbb::task_arena::automatic);
   arena.execute([&] {
-    bin_frame(frame, geometry_);  // stages 2-7
+    bin_frame(frame, geometry_, options_.bin_size);  // stages 2-7
     const Bins& bins = geometry_.bins;
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, bins.tiles.size(), 1),

@@ -1,21 +1,12 @@
 // rasterize.h: stage 8, rasterization ("the process of filling in the pixels inside of a
 // polygon"), with the depth test of stage 9 in the same loop (early z).
 //
-// Incremental evaluation (seed: "during rasterization, the z value can be computed
-// incrementally (fast!)"). Within a tile, every edge function and z are planes, so from the
-// value at the tile's first pixel centre (the reference corner) each pixel is
+// The fast version of raster/reference.cpp's loop, which it must equal bit for bit
+// (tests/test_raster_reference.cpp); why it is fast: docs/performance.md, "Rasterizer".
 //
-//   E(x, y) = E(corner) + (y - y_tile) * dE/dy + (x - x_tile) * dE/dx
-//
-// one step down per row and one step right per pixel. The steps are added as exact multiples
-// (a small integer times a double that has at most ~48 significant bits), never accumulated
-// pixel after pixel, so the sum cannot drift, and a pixel's value depends only on the edge, its
-// tile and the pixel, not on where a triangle's bounding box starts: the property that makes
-// shared edges exact (setup.h). The corner itself is evaluated directly in double.
-//
-// The inner loop runs over a block of 8 pixels of a row, structure-of-arrays, with no
-// branches (coverage and the depth test are masks and blends), which GCC auto-vectorizes; the
-// function is compiled for AVX-512, AVX2 and baseline x86-64 and picked at load time.
+// Each edge function and z is evaluated at a pixel as plane_at_pixel (setup.h) does it: from
+// the image's first pixel centre, one row step per row and one column step per pixel, so a
+// value depends on the triangle and the pixel only, never on the tile that draws it.
 #pragma once
 
 #include <array>
@@ -44,7 +35,6 @@ struct FragmentProbe {
   double z = 0.0;                     // window depth from the z plane, in double
   float depth = 0.0f;                 // as the z-buffer compares and stores it
 };
-// `tile` must be the bin tile containing (x, y) (bin.h, tile_of): the reference corner.
-FragmentProbe probe_fragment(const TriangleSetup& s, const Tile& tile, int x, int y);
+FragmentProbe probe_fragment(const TriangleSetup& s, int x, int y);
 
 }  // namespace rayster::raster

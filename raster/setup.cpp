@@ -120,4 +120,18 @@ void setup_triangle(const WindowTriangle& t, FillRule rule, Interpolation interp
   s.b2 = make_plane(p, b2, inv_area2);
 }
 
+PixelPlanes pixel_planes(const TriangleSetup& s) {
+  PixelPlanes p;
+  for (int k = 0; k < 3; ++k) {
+    p.e[k] = s.edge[k].at(kPixelCenter, kPixelCenter);
+    p.dedx[k] = s.edge[k].a;
+    p.dedy[k] = s.edge[k].b;
+    p.owns_ties[k] = s.edge[k].owns_ties;
+  }
+  p.z = s.at(s.z, kPixelCenter, kPixelCenter);
+  p.dzdx = s.z.dx;
+  p.dzdy = s.z.dy;
+  return p;
+}
+
 }  // namespace rayster::raster

@@ -31,7 +31,7 @@
 
 namespace rayster::raster {
 
-// Pixel centres sit at integer + 0.5 (DESIGN.md; GL's default, Direct3D 10's too).
+// Pixel centres sit at integer + 0.5 (docs/conventions.md; GL's default, Direct3D 10's too).
 inline constexpr double kPixelCenter = 0.5;
 
 // A triangle ready for setup: three window-space vertices (a mesh triangle, or one piece of a
@@ -93,5 +93,29 @@ TriangleSetup setup_triangle(const WindowTriangle& t, FillRule rule, Interpolati
 // The same into an existing object (the inner loop reuses one).
 void setup_triangle(const WindowTriangle& t, FillRule rule, Interpolation interp, int width,
                     int height, TriangleSetup& out);
+
+// The planes the z-buffer loop evaluates at every pixel (the three edge functions and z), in
+// the one form both the reference loop (reference.cpp) and the fast one (rasterize.cpp) use:
+// the value at the image's first pixel centre (0.5, 0.5) and the steps one pixel right and
+// one row down, so that at pixel (x, y)
+//
+//   v(x, y) = (v_origin + y * dv/dy) + x * dv/dx        (plane_at_pixel)
+//
+// One origin for every triangle: two triangles sharing an edge compute the very same numbers
+// for it (negated), and no value depends on how the image is cut into tiles or bins.
+struct PixelPlanes {
+  std::array<double, 3> e{}, dedx{}, dedy{};  // edge k at the origin; its steps
+  std::array<bool, 3> owns_ties{};            // the fill rule's owner of each edge's ties
+  double z = 0.0, dzdx = 0.0, dzdy = 0.0;     // window depth at the origin; its steps
+};
+PixelPlanes pixel_planes(const TriangleSetup& s);
+
+// lecture 05: z computed incrementally (one row down: + dz/dy; one pixel right: + dz/dx)
+inline double row_at(double origin, double ddy, int y) {
+  return origin + double(y) * ddy;
+}
+inline double plane_at_pixel(double origin, double ddx, double ddy, int x, int y) {
+  return row_at(origin, ddy, y) + double(x) * ddx;
+}
 
 }  // namespace rayster::raster

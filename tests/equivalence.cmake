@@ -37,3 +37,34 @@ foreach(mutation ${RAYSTER_MUTATIONS})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mutation.cmake)
   set_tests_properties("mutation ${mutation} is caught" PROPERTIES LABELS "equivalence;mutation")
 endforeach()
+
+# Reference against fast (check_paths.cmake): each renderer's --path reference against its
+# --path fast, every scene in one shading mode (the scenes take turns), and every mode on the
+# default scene. Small images: the reference loops are slow by design.
+find_program(RAYSTER_OIIOTOOL oiiotool)
+if(RAYSTER_OIIOTOOL)
+  set(modes flat gouraud phong)
+  set(turn 0)
+  foreach(scene ${RAYSTER_EQUIVALENCE_SCENES})
+    get_filename_component(name ${scene} NAME_WE)
+    math(EXPR index "${turn} % 3")
+    list(GET modes ${index} mode)
+    math(EXPR turn "${turn} + 1")
+    set(scene_modes ${mode})
+    if(name STREQUAL "default")
+      set(scene_modes flat gouraud phong)
+    endif()
+    foreach(renderer raycast raster)
+      foreach(m ${scene_modes})
+        set(test "paths ${renderer} ${name} ${m}: reference = fast")
+        add_test(NAME "${test}"
+                 COMMAND ${CMAKE_COMMAND} -DRAYSTER=$<TARGET_FILE:rayster>
+                         -DOIIOTOOL=${RAYSTER_OIIOTOOL} -DRENDERER=${renderer} -DSCENE=${scene}
+                         -DMODE=${m} -DSIZE=160x120
+                         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paths/${renderer}-${name}-${m}
+                         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paths.cmake)
+        set_tests_properties("${test}" PROPERTIES LABELS "equivalence;paths")
+      endforeach()
+    endforeach()
+  endforeach()
+endif()

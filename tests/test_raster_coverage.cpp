@@ -280,7 +280,7 @@ TEST_CASE("the probe reports what the inner loop decided", "[raster]") {
       setup_triangle(t, FillRule::TopLeft, Interpolation::Perspective, 128, 128);
   for (int y = 50; y < 128; ++y)
     for (int x = 0; x < 100; ++x) {
-      const FragmentProbe p = probe_fragment(s, tile_of(x, y, 128, 128), x, y);
+      const FragmentProbe p = probe_fragment(s, x, y);
       CHECK(p.covered == (pixels.count({x, y}) == 1));
     }
 }
