@@ -1,8 +1,9 @@
 # check_paths.cmake: one renderer's reference path (--path reference: raster/reference.cpp,
 # raycast/reference.cpp, shaded one pixel at a time) against its fast path on one scene.
-# The hits must be the same: objectID and primID bit for bit, and for the rasterizer also Z
-# (its two loops do the same arithmetic; the ray caster's single rays and packets agree to an
-# ulp or two, which tests/test_raycast_reference.cpp checks). The colour agrees to within the
+# The hits must be the same: for the rasterizer objectID, primID and Z bit for bit (its two
+# loops do the same arithmetic); for the ray caster objectID (a ray through an edge shared by
+# two triangles may keep either one in single rays and in packets, a tie that
+# tests/test_raycast_reference.cpp bounds, with the depths). The colour agrees to within the
 # batch shader's tolerance (1e-5: tests/test_render_buffers.cpp).
 #
 #   cmake -DRAYSTER=... -DOIIOTOOL=... -DRENDERER=raycast|raster -DSCENE=... -DMODE=...
@@ -21,7 +22,7 @@ foreach(path reference fast)
   endif()
 endforeach()
 
-set(hits objectID,primID)
+set(hits objectID)
 if(RENDERER STREQUAL "raster")
   set(hits objectID,primID,Z)
 endif()
