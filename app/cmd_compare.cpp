@@ -185,6 +185,7 @@ void run_scene_mode(const CompareArgs& args) {
           fmt::format("the scene of mutation {} is not here; give a SCENE", mutation->name));
   }
   Scene scene = scene_path.empty() ? default_scene() : load_scene(scene_path);
+  note_scene_warnings(scene);
   if (size) {
     scene.image.width = size->x;
     scene.image.height = size->y;

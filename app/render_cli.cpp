@@ -120,6 +120,14 @@ RenderPath parse_path(const std::string& text) {
   throw InputError("", "--path", fmt::format("expected fast or reference, got \"{}\"", text));
 }
 
+void note_scene_warnings(const Scene& scene) {
+  if (scene.warnings.empty()) return;
+  fmt::print(stderr,
+             "rayster: {}: {} warning{} about its OBJ and MTL files (rayster info {} lists {})\n",
+             scene.path, scene.warnings.size(), scene.warnings.size() == 1 ? "" : "s", scene.path,
+             scene.warnings.size() == 1 ? "it" : "them");
+}
+
 Scene prepare(RenderArgs& args) {
   args.options.shading = parse_shading(args.shading);
   args.options.path = parse_path(args.path);
@@ -141,6 +149,7 @@ Scene prepare(RenderArgs& args) {
   if (!args.aov.empty()) check_output(args.aov, "--aov", ".exr", args.scene_path);
 
   Scene scene = args.scene_path.empty() ? default_scene() : load_scene(args.scene_path);
+  note_scene_warnings(scene);
   if (size) {
     scene.image.width = size->x;
     scene.image.height = size->y;

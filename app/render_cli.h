@@ -49,6 +49,10 @@ Scene prepare(RenderArgs& args);
 void write_outputs(const RenderArgs& args, const Framebuffer& fb);
 
 // "WxH" -> (W, H); throws InputError naming `option`.
+// One line on stderr when the scene's OBJ or MTL files had something not drawn as written
+// (Scene::warnings; `rayster info` lists them).
+void note_scene_warnings(const Scene& scene);
+
 ivec2 parse_size(const std::string& text, const std::string& option);
 // "X,Y" -> (X, Y); throws InputError naming `option`.
 ivec2 parse_pixel(const std::string& text, const std::string& option);

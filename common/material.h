@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/math.h"
 #include "common/texture.h"
@@ -18,6 +19,8 @@ struct Material {
   float shininess = 0.0f;                  // n_s, GL_SHININESS, in [0, 128]
   std::shared_ptr<const Texture> texture;  // modulates the lit colour (GL_MODULATE); may be null
   TextureFilter texture_filter = TextureFilter::Bilinear;
+  std::string source;              // "" when the scene file defines it; else the .mtl it came from
+  std::vector<std::string> notes;  // from a .mtl: what was used, ignored, warned about (info)
 };
 
 std::string to_string(const Material& m);

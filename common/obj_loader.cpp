@@ -1,35 +1,41 @@
-// obj_loader.cpp: Wavefront OBJ files into one Mesh, through tinyobjloader.
+// obj_loader.cpp: Wavefront OBJ files and their MTL materials, through tinyobjloader.
 //
-// tinyobjloader parses; before it does, a short pass over the text checks what tinyobjloader
-// would let through silently (it reads "nan" or "abc" as 0, and reports an out-of-range index
-// only as a warning pointing at the last line) and remembers the line of every face, so that
-// every error can name the line at fault.
+// tinyobjloader parses the OBJ and, through the MaterialReader below, its mtllib files (its own
+// LoadMtl). Before it does, a short pass over the text checks what tinyobjloader would let
+// through silently (it reads "nan" or "abc" as 0, and reports an out-of-range index only as a
+// warning pointing at the last line), and remembers the line and corner count of every face,
+// so that every error can name the line at fault and faces of any length work (tinyobjloader
+// counts a face's corners in one byte; the indices themselves it keeps in full).
 //
-// What the mesh holds:
-// - every shape (o/g groups) merged, faces in file order; a face of n vertices becomes the
-//   fan (0, 1, 2), (0, 2, 3), ... (0, n-2, n-1), so face k's triangles are consecutive primIDs
-//   and a file of triangles keeps primID = face index. (A fan is right for convex polygons,
-//   which is what OBJ exporters write; triangulate concave ones in the modeller.)
-// - one vertex per distinct (position, normal, texcoord) index triple, in order of first use,
-//   so corners that share all three indices share the vertex (smooth shading, watertightness).
+// What comes out (docs/shapes.md, "OBJ meshes", is the reference):
+// - faces in file order, grouped by usemtl material (groups in order of first use); each face
+//   of n corners triangulated by ear clipping (polygon.h) into n - 2 consecutive triangles, the
+//   fan (0, 1, 2), (0, 2, 3), ... for a convex one;
+// - per group, one vertex per distinct (position, normal, texcoord) index triple, in order of
+//   first use, so corners that share all three indices share the vertex;
 // - normals as in the file, normalized, when every face corner has one; otherwise smooth
-//   normals for all vertices, area-weighted over the faces that share each position index (so
-//   a texture seam does not become a shading seam, and v lines duplicated on purpose stay
-//   sharp). A normal of zero length in the file is replaced by the smooth one.
+//   normals, area-weighted over all the file's faces that share each position index (so neither
+//   a texture seam nor a material seam becomes a shading seam). A zero file normal is replaced
+//   by the smooth one;
 // - texture coordinates (u, v) as in the file (t = 0 at the bottom, as OpenGL); (0, 0) where a
-//   corner has none. Materials, smoothing groups, lines and points are ignored: the scene file
-//   gives the material.
+//   corner has none;
+// - every MTL material mapped onto the OpenGL material, with what was used and ignored.
+// Smoothing groups, lines and points are not drawn (points and lines are named in a warning).
 #include "common/obj_loader.h"
 
 #include <fmt/core.h>
+#include <iconv.h>
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string_view>
@@ -37,19 +43,65 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/polygon.h"
 
 namespace rayster {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 // --- Reading the file ----------------------------------------------------------------------------
 
-std::string read_text(const std::string& path) {
-  namespace fs = std::filesystem;
+// The 1-based line of byte `offset` (lines end at \n, a lone \r, or \r\n).
+int line_of_byte(const std::string& text, std::size_t offset) {
+  int line = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n' || (text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) {
+      ++line;
+    }
+  }
+  return line;
+}
+
+// UTF-16 text (after its byte-order mark) as UTF-8, with glibc's iconv.
+std::string utf16_to_utf8(const std::string& path, const std::string& bytes, const char* encoding,
+                          const char* mark) {
+  iconv_t converter = iconv_open("UTF-8", encoding);
+  if (converter == iconv_t(-1)) {
+    throw InputError(path, "",
+                     fmt::format("is {} text (byte-order mark {}), which cannot be "
+                                 "converted here; save it as UTF-8",
+                                 encoding, mark));
+  }
+  std::string out(bytes.size() * 2 + 16, '\0');
+  char* in_ptr = const_cast<char*>(bytes.data());
+  std::size_t in_left = bytes.size();
+  char* out_ptr = out.data();
+  std::size_t out_left = out.size();
+  const std::size_t result = iconv(converter, &in_ptr, &in_left, &out_ptr, &out_left);
+  iconv_close(converter);
+  if (result == std::size_t(-1) || in_left != 0) {
+    throw InputError(
+        path, "",
+        fmt::format("is {} text (byte-order mark {}), but byte {} is not valid {}; save it as "
+                    "UTF-8",
+                    encoding, mark, bytes.size() - in_left + 2, encoding));
+  }
+  out.resize(out.size() - out_left);
+  return out;
+}
+
+// The file as UTF-8 text. `kind` ("OBJ", "MTL") names it in messages. A UTF-8 byte-order mark is
+// dropped, UTF-16 with one is converted; UTF-32 and NUL bytes (binary files, UTF-16 without a
+// byte-order mark) are refused by name, rather than parsed into "no faces".
+std::string read_text(const std::string& path, const char* kind) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (!fs::exists(status)) throw InputError(path, "", "file not found");
-  if (fs::is_directory(status)) throw InputError(path, "", "is a directory, not an OBJ file");
+  if (fs::is_directory(status)) {
+    throw InputError(path, "", fmt::format("is a directory, not an {} file", kind));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot be opened for reading");
   std::string result;
@@ -64,19 +116,45 @@ std::string read_text(const std::string& path) {
     if (in.bad()) throw InputError(path, "", "cannot be read");
     result = std::move(text).str();
   }
+  const auto starts = [&](std::string_view mark) { return result.rfind(mark, 0) == 0; };
+  using namespace std::string_view_literals;
+  if (starts("\x00\x00\xFE\xFF"sv) || starts("\xFF\xFE\x00\x00"sv)) {
+    throw InputError(path, "",
+                     "is UTF-32 text (it starts with a UTF-32 byte-order mark); save it "
+                     "as UTF-8 or ASCII");
+  }
+  if (starts("\xFE\xFF"sv)) return utf16_to_utf8(path, result.substr(2), "UTF-16BE", "FE FF");
+  if (starts("\xFF\xFE"sv)) return utf16_to_utf8(path, result.substr(2), "UTF-16LE", "FF FE");
   // A UTF-8 byte order mark would hide the first line from tinyobjloader.
-  if (result.rfind("\xEF\xBB\xBF", 0) == 0) result.erase(0, 3);
+  if (starts("\xEF\xBB\xBF"sv)) result.erase(0, 3);
+  const std::size_t nul = result.find('\0');
+  if (nul != std::string::npos) {
+    // ASCII text in UTF-16 has every other byte 0.
+    std::size_t zeros = 0, sample = std::min<std::size_t>(result.size(), 200);
+    for (std::size_t i = 0; i < sample; ++i) zeros += result[i] == '\0';
+    const bool utf16 = zeros * 3 >= sample;
+    throw InputError(
+        path, fmt::format("line {}", line_of_byte(result, nul)),
+        fmt::format(
+            "byte {} is a NUL byte, which no {} text has: {}; save it as UTF-8 or ASCII", nul, kind,
+            utf16 ? "it looks like UTF-16 without a byte-order mark" : "it is not a text file"));
+  }
   return result;
 }
 
 // --- Checking the text ---------------------------------------------------------------------------
 
 struct ObjScan {
-  std::vector<int> face_lines;      // line of each face tinyobjloader will keep (>= 3 vertices)
-  std::vector<int> position_lines;  // line of each v, in order
-  std::vector<int> normal_lines;    // line of each vn
-  std::vector<int> texcoord_lines;  // line of each vt
-  bool has_content = false;         // anything but blank lines and comments
+  std::vector<int> face_lines;            // line of each face (all have >= 3 corners)
+  std::vector<std::uint32_t> face_sizes;  // corners of each face
+  std::vector<int> position_lines;        // line of each v, in order
+  std::vector<int> normal_lines;          // line of each vn
+  std::vector<int> texcoord_lines;        // line of each vt
+  std::size_t points = 0, lines = 0;      // vertices of 'p' statements; 'l' statements
+  int first_point_line = 0, first_line_line = 0;
+  std::map<std::string, int> usemtl_lines;  // each usemtl name, with its first line
+  std::map<std::string, int> mtllib_lines;  // each mtllib file name, with its first line
+  bool has_content = false;                 // anything but blank lines and comments
 };
 
 std::string line_place(int line) {
@@ -198,16 +276,29 @@ ObjScan scan(const std::string& text, const std::string& path) {
         throw InputError(path, line_place(line),
                          fmt::format("a face needs at least 3 vertices, found {}", arguments));
       }
-      if (arguments > 255) {
-        // tinyobjloader counts a face's vertices in one byte.
-        throw InputError(
-            path, line_place(line),
-            fmt::format("a face has {} vertices; at most 255 are supported", arguments));
-      }
       const int so_far[3] = {int(result.position_lines.size()), int(result.texcoord_lines.size()),
                              int(result.normal_lines.size())};
       for (std::size_t i = 1; i < words.size(); ++i) check_corner(words[i], line, path, so_far);
       result.face_lines.push_back(line);
+      result.face_sizes.push_back(std::uint32_t(arguments));
+    } else if (keyword == "p") {
+      if (result.points == 0) result.first_point_line = line;
+      result.points += arguments;
+    } else if (keyword == "l") {
+      if (result.lines == 0) result.first_line_line = line;
+      ++result.lines;
+    } else if (keyword == "usemtl" || keyword == "mtllib") {
+      // The rest of the line, as tinyobjloader reads it (a usemtl name may contain spaces).
+      std::string_view rest = content.substr(content.find(keyword) + keyword.size());
+      rest.remove_prefix(std::min(rest.find_first_not_of(" \t"), rest.size()));
+      rest = rest.substr(0, rest.find_last_not_of(" \t") + 1);
+      if (keyword == "usemtl") {
+        result.usemtl_lines.try_emplace(std::string(rest), line);
+      } else {
+        for (std::size_t w = 1; w < words.size(); ++w) {
+          result.mtllib_lines.try_emplace(std::string(words[w]), line);
+        }
+      }
     }
   }
   return result;
@@ -260,48 +351,259 @@ void check_finite(const tinyobj::attrib_t& attrib, const ObjScan& scan, const st
   }
 }
 
-}  // namespace
+// --- Materials -----------------------------------------------------------------------------------
 
-Mesh load_obj(const std::string& path) {
-  const std::string text = read_text(path);
-  const ObjScan checked = scan(text, path);
-  if (!checked.has_content) throw InputError(path, "", "the file is empty");
-  if (checked.face_lines.empty()) {
-    throw InputError(path, "", "the file has no faces ('f' lines), so there is nothing to render");
+// A file named in an MTL or OBJ, relative to `folder`: as written; then, when that is missing and
+// it has backslashes (Windows exporters), with them read as '/'. "" when neither exists.
+std::string find_file(const fs::path& folder, const std::string& written) {
+  std::error_code ec;
+  const auto existing = [&](const std::string& name) -> std::string {
+    const fs::path candidate = (folder / name).lexically_normal();
+    return fs::is_regular_file(candidate, ec) ? candidate.string() : std::string();
+  };
+  std::string found = existing(written);
+  if (found.empty() && written.find('\\') != std::string::npos) {
+    std::string slashed = written;
+    std::replace(slashed.begin(), slashed.end(), '\\', '/');
+    found = existing(slashed);
+  }
+  return found;
+}
+
+// tinyobjloader's MaterialReader for mtllib: finds the file beside the OBJ, reads it as
+// read_text does (so encodings get the same messages), and hands it to tinyobjloader's LoadMtl.
+// It remembers which file each material came from and what went wrong, for the messages.
+class MtlLibrary : public tinyobj::MaterialReader {
+ public:
+  explicit MtlLibrary(fs::path folder) : folder_(std::move(folder)) {}
+
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* map, std::string* /*warn*/,
+                  std::string* err) override {
+    const std::string path = find_file(folder_, name);
+    if (path.empty()) {
+      missing.push_back(name);
+      return false;
+    }
+    std::string text;
+    try {
+      text = read_text(path, "MTL");
+    } catch (const InputError& e) {
+      if (!error) error = e;
+      return false;
+    }
+    std::istringstream in(text);
+    std::string mtl_warnings;
+    const std::size_t first = materials->size();
+    tinyobj::LoadMtl(map, materials, &in, &mtl_warnings, err);
+    sources.resize(materials->size(), path);
+    for (std::size_t i = first; i < materials->size(); ++i) sources[i] = path;
+    std::istringstream lines(mtl_warnings);
+    for (std::string line; std::getline(lines, line);) {
+      if (!line.empty()) warnings.push_back(fmt::format("{}: {}", path, line));
+    }
+    return true;
   }
 
-  // Triangulation is ours (a fan), so that tinyobjloader's faces are the file's faces.
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = false;
-  config.vertex_color = false;
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromString(text, "", config)) {
-    const std::string error = reader.Error();
+  std::vector<std::string> sources;   // the .mtl of each material, by index
+  std::vector<std::string> missing;   // mtllib names not found
+  std::vector<std::string> warnings;  // LoadMtl's own
+  std::optional<InputError> error;    // the first .mtl that could not be read
+
+ private:
+  fs::path folder_;
+};
+
+vec4 color(const tinyobj::real_t (&c)[3], float alpha = 1.0f) {
+  return vec4(c[0], c[1], c[2], alpha);
+}
+bool nonzero(const tinyobj::real_t (&c)[3]) {
+  return c[0] != 0.0f || c[1] != 0.0f || c[2] != 0.0f;
+}
+std::string rgb(const tinyobj::real_t (&c)[3]) {
+  return fmt::format("{} {} {}", c[0], c[1], c[2]);
+}
+
+// One MTL material onto glMaterial (docs/scene-format.md, "MTL materials"): Ka -> ambient,
+// Kd -> diffuse (alpha d), Ks -> specular, Ns -> shininess (clamped to GL's 0 .. 128),
+// Ke -> emission, map_Kd -> the texture (GL_MODULATE). What has no place in the OpenGL model is
+// listed as ignored, or as a warning when it changes how the model looks.
+ObjMaterial map_material(const tinyobj::material_t& t, const std::string& mtl_path) {
+  ObjMaterial o;
+  o.mtl_path = mtl_path;
+  Material& m = o.material;
+  m.name = t.name;
+  m.ambient = color(t.ambient);
+  m.diffuse = color(t.diffuse, std::clamp(float(t.dissolve), 0.0f, 1.0f));
+  m.specular = color(t.specular);
+  m.emission = color(t.emission);
+  m.shininess = std::clamp(float(t.shininess), 0.0f, 128.0f);
+  const auto used = [&](std::string s) { o.used.push_back(std::move(s)); };
+  const auto ignored = [&](std::string s) { o.ignored.push_back(std::move(s)); };
+  const auto warn = [&](std::string s) { o.warnings.push_back(std::move(s)); };
+
+  if (nonzero(t.ambient)) used(fmt::format("Ka {}", rgb(t.ambient)));
+  used(fmt::format("Kd {}", rgb(t.diffuse)));
+  if (nonzero(t.emission)) used(fmt::format("Ke {}", rgb(t.emission)));
+  if (t.illum == 1) {  // "color on, ambient on": no highlights
+    if (nonzero(t.specular))
+      ignored(fmt::format("Ks {} (illum 1 has no highlights)", rgb(t.specular)));
+    m.specular = vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  } else if (nonzero(t.specular)) {
+    used(fmt::format("Ks {}", rgb(t.specular)));
+    if (t.shininess > 128.0f) {
+      used(fmt::format("Ns {} (clamped to 128, GL_SHININESS's largest)", t.shininess));
+    } else {
+      used(fmt::format("Ns {}", t.shininess));
+    }
+  }
+  if (t.illum >= 3) {
+    warn(
+        fmt::format("illum {}: reflection, refraction and ray-traced effects are beyond the "
+                    "OpenGL model; lit as illum 2 (Ka, Kd, Ks)",
+                    t.illum));
+  } else if (t.illum == 1 || t.illum == 2) {
+    used(fmt::format("illum {}", t.illum));
+  }
+  if (t.dissolve < 1.0f) {
+    warn(
+        fmt::format("d {}: transparency is not drawn (surfaces are opaque); kept as the "
+                    "diffuse alpha, which the EXR's alpha shows",
+                    t.dissolve));
+  }
+
+  if (!t.diffuse_texname.empty()) {
+    o.texture_path = find_file(fs::path(mtl_path).parent_path(), t.diffuse_texname);
+    if (o.texture_path.empty()) {
+      warn(fmt::format("map_Kd \"{}\": not found beside {}; drawn without it", t.diffuse_texname,
+                       mtl_path));
+    } else {
+      used(fmt::format("map_Kd {}", t.diffuse_texname));
+      const tinyobj::texture_option_t& opt = t.diffuse_texopt;
+      if (opt.scale[0] != 1.0f || opt.scale[1] != 1.0f || opt.origin_offset[0] != 0.0f ||
+          opt.origin_offset[1] != 0.0f) {
+        warn("map_Kd's -s / -o (texture scale and offset) are not applied");
+      }
+      if (opt.clamp) warn("map_Kd -clamp on is not applied (textures repeat, GL_REPEAT)");
+    }
+  }
+  const std::pair<const std::string*, const char*> other_maps[] = {
+      {&t.ambient_texname, "map_Ka (ambient texture)"},
+      {&t.specular_texname, "map_Ks (specular texture)"},
+      {&t.specular_highlight_texname, "map_Ns (shininess texture)"},
+      {&t.bump_texname, "bump map (no normal perturbation in the OpenGL model)"},
+      {&t.displacement_texname, "disp (displacement map)"},
+      {&t.alpha_texname, "map_d (transparency texture; surfaces are opaque)"},
+      {&t.reflection_texname, "refl (reflection map)"},
+      {&t.normal_texname, "norm (normal map)"},
+      {&t.emissive_texname, "map_Ke (emission texture)"},
+      {&t.roughness_texname, "map_Pr (PBR roughness texture)"},
+      {&t.metallic_texname, "map_Pm (PBR metallic texture)"},
+      {&t.sheen_texname, "map_Ps (PBR sheen texture)"}};
+  for (const auto& [name, what] : other_maps) {
+    if (!name->empty()) warn(fmt::format("{} \"{}\" is not used", what, *name));
+  }
+  if (t.ior != 1.0f) ignored(fmt::format("Ni {} (refraction)", t.ior));
+  if (nonzero(t.transmittance)) ignored(fmt::format("Tf {} (transmission)", rgb(t.transmittance)));
+  const std::pair<float, const char*> pbr[] = {{t.roughness, "Pr"},
+                                               {t.metallic, "Pm"},
+                                               {t.sheen, "Ps"},
+                                               {t.clearcoat_thickness, "Pc"},
+                                               {t.clearcoat_roughness, "Pcr"},
+                                               {t.anisotropy, "aniso"},
+                                               {t.anisotropy_rotation, "anisor"}};
+  for (const auto& [value, name] : pbr) {
+    if (value != 0.0f) ignored(fmt::format("{} {} (PBR)", name, value));
+  }
+  for (const auto& [key, value] : t.unknown_parameter) {
+    ignored(fmt::format("{} {} (unknown to tinyobjloader)", key, value));
+  }
+  return o;
+}
+
+// --- Building the meshes -------------------------------------------------------------------------
+
+// One face as tinyobjloader returned it: its corners and its material.
+struct FaceRef {
+  const tinyobj::index_t* corners;
+  std::uint32_t count;
+  int material;  // tinyobjloader's material id; -1 for none
+};
+
+struct Parsed {
+  ObjScan scan;
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::vector<FaceRef> faces;  // every face, file order
+  bool all_have_normals = true;
+  MtlLibrary library{fs::path()};
+};
+
+// Reads, checks and parses the file; every face checked, in file order.
+void parse(const std::string& path, Parsed& out) {
+  const std::string text = read_text(path, "OBJ");
+  out.scan = scan(text, path);
+  const ObjScan& checked = out.scan;
+  if (!checked.has_content) throw InputError(path, "", "the file is empty");
+  if (checked.face_lines.empty()) {
+    std::vector<std::string> has;
+    if (!checked.position_lines.empty()) {
+      has.push_back(fmt::format("{} vertex positions", checked.position_lines.size()));
+    }
+    if (checked.points > 0) has.push_back(fmt::format("{} points ('p')", checked.points));
+    if (checked.lines > 0) has.push_back(fmt::format("{} lines ('l')", checked.lines));
+    std::string list;
+    for (std::size_t i = 0; i < has.size(); ++i) {
+      list += (i == 0 ? "" : i + 1 == has.size() ? " and " : ", ") + has[i];
+    }
+    throw InputError(path, "",
+                     list.empty() ? "the file has no faces ('f' lines), so there is nothing to "
+                                    "render"
+                                  : fmt::format("the file has {}, no faces ('f' lines): nothing "
+                                                "to render (only faces are drawn)",
+                                                list));
+  }
+
+  // Triangulation is ours (polygon.h), so that tinyobjloader's faces are the file's faces.
+  out.library = MtlLibrary(fs::path(path).parent_path());
+  std::istringstream in(text);
+  std::string warnings, error;
+  const bool ok = tinyobj::LoadObj(&out.attrib, &out.shapes, &out.materials, &warnings, &error, &in,
+                                   &out.library, /*triangulate=*/false,
+                                   /*default_vcols_fallback=*/false);
+  if (out.library.error) throw *out.library.error;
+  if (!ok) {
     const std::string first_line = error.substr(0, error.find('\n'));
     throw InputError(path, place_from_tinyobj(error),
                      "tinyobjloader cannot parse the file: " + first_line);
   }
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  const tinyobj::attrib_t& attrib = out.attrib;
   check_finite(attrib, checked, path);
   const int position_count = int(attrib.vertices.size() / 3);
   const int normal_count = int(attrib.normals.size() / 3);
   const int texcoord_count = int(attrib.texcoords.size() / 2);
 
-  // Check every corner's indices, and see whether every corner has a normal.
-  bool all_have_normals = true;
-  std::size_t face = 0, corners = 0;
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-    std::size_t listed = 0;
-    for (const unsigned char count : shape.mesh.num_face_vertices) listed += count;
-    if (listed != shape.mesh.indices.size()) {
-      throw InputError(path, "", "tinyobjloader returned inconsistent faces");  // never seen
-    }
+  // The file's faces, with their corner counts from the scan (tinyobjloader's byte wraps past
+  // 255), and every corner's indices checked.
+  const auto inconsistent = [&] {
+    return InputError(path, "", "tinyobjloader returned other faces than the file has");
+  };
+  for (const tinyobj::shape_t& shape : out.shapes) {
+    const tinyobj::mesh_t& mesh = shape.mesh;
     std::size_t offset = 0;
-    for (const unsigned char count : shape.mesh.num_face_vertices) {
-      const std::string place =
-          face < checked.face_lines.size() ? line_place(checked.face_lines[face]) : "";
+    for (std::size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
+      const std::size_t face = out.faces.size();
+      if (face >= checked.face_sizes.size()) throw inconsistent();
+      const std::uint32_t count = checked.face_sizes[face];
+      if ((count & 0xFFu) != mesh.num_face_vertices[f] || offset + count > mesh.indices.size()) {
+        throw inconsistent();
+      }
+      const int material = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
+      out.faces.push_back({&mesh.indices[offset], count, material});
+      const std::string place = line_place(checked.face_lines[face]);
       for (std::size_t c = 0; c < count; ++c) {
-        const tinyobj::index_t& index = shape.mesh.indices[offset + c];
+        const tinyobj::index_t& index = mesh.indices[offset + c];
         const auto out_of_range = [&](const char* what, int value, int available) {
           throw InputError(path, place,
                            fmt::format("face refers to {} {}, but the file defines only {}", what,
@@ -317,34 +619,48 @@ Mesh load_obj(const std::string& path) {
         if (index.texcoord_index < -1 || index.texcoord_index >= texcoord_count) {
           out_of_range("texture coordinate", index.texcoord_index, texcoord_count);
         }
-        all_have_normals = all_have_normals && index.normal_index >= 0;
+        out.all_have_normals = out.all_have_normals && index.normal_index >= 0;
       }
       offset += count;
-      corners += count;
-      ++face;
     }
+    if (offset != mesh.indices.size()) throw inconsistent();
   }
+  if (out.faces.size() != checked.face_sizes.size()) throw inconsistent();
+}
 
-  // One vertex per distinct index triple, in order of first use; fan triangles in file order.
-  // The normal index is left out of the key when file normals are not used.
-  Mesh mesh;
-  std::vector<int> position_of;                // OBJ position index of each mesh vertex
-  std::vector<glm::uvec3> position_triangles;  // the same triangles in position indices
-  std::unordered_map<CornerKey, unsigned, CornerKeyHash> vertex_of;
-  vertex_of.reserve(corners);
-  std::vector<bool> needs_smooth_normal;
-  const auto vertex = [&](const tinyobj::index_t& index) {
-    const CornerKey key{index.vertex_index, all_have_normals ? index.normal_index : -1,
+// Builds one mesh per group; group_of[face] says which. Returns the faces that are not simple
+// polygons (ear clipping found no ear), by face index.
+std::vector<std::size_t> build(const Parsed& in, const std::vector<std::size_t>& group_of,
+                               std::vector<ObjGroup>& groups, const std::string& path) {
+  const tinyobj::attrib_t& attrib = in.attrib;
+  const int position_count = int(attrib.vertices.size() / 3);
+  const auto position = [&](int p) {
+    return vec3(attrib.vertices[3 * p], attrib.vertices[3 * p + 1], attrib.vertices[3 * p + 2]);
+  };
+  struct GroupBuild {
+    std::unordered_map<CornerKey, unsigned, CornerKeyHash> vertex_of;
+    std::vector<int> position_of;  // OBJ position index of each mesh vertex
+    std::vector<bool> needs_smooth_normal;
+  };
+  std::vector<GroupBuild> builds(groups.size());
+  std::vector<glm::uvec3> position_triangles;  // every triangle in position indices
+  std::vector<std::size_t> not_simple;
+  std::vector<vec3> corner_positions;
+  std::vector<unsigned> corner_vertices;
+
+  const auto vertex = [&](std::size_t g, const tinyobj::index_t& index) {
+    GroupBuild& b = builds[g];
+    Mesh& mesh = groups[g].mesh;
+    const CornerKey key{index.vertex_index, in.all_have_normals ? index.normal_index : -1,
                         index.texcoord_index};
-    const auto [it, added] = vertex_of.try_emplace(key, unsigned(mesh.positions.size()));
+    const auto [it, added] = b.vertex_of.try_emplace(key, unsigned(mesh.positions.size()));
     if (!added) return it->second;
     const int p = index.vertex_index;
-    mesh.positions.emplace_back(attrib.vertices[3 * p], attrib.vertices[3 * p + 1],
-                                attrib.vertices[3 * p + 2]);
-    position_of.push_back(p);
+    mesh.positions.push_back(position(p));
+    b.position_of.push_back(p);
     vec3 normal(0.0f, 0.0f, 1.0f);
     bool smooth = true;
-    if (all_have_normals) {
+    if (in.all_have_normals) {
       const int n = index.normal_index;
       const vec3 file_normal(attrib.normals[3 * n], attrib.normals[3 * n + 1],
                              attrib.normals[3 * n + 2]);
@@ -355,56 +671,181 @@ Mesh load_obj(const std::string& path) {
       }
     }
     mesh.normals.push_back(normal);
-    needs_smooth_normal.push_back(smooth);
+    b.needs_smooth_normal.push_back(smooth);
     const int t = index.texcoord_index;
     mesh.texcoords.push_back(t >= 0 ? vec2(attrib.texcoords[2 * t], attrib.texcoords[2 * t + 1])
                                     : vec2(0.0f));
     return it->second;
   };
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-    std::size_t offset = 0;
-    for (const unsigned char count : shape.mesh.num_face_vertices) {
-      if (count < 3) {  // tinyobjloader drops these, and scan() refuses them; never here
-        offset += count;
-        continue;
-      }
-      const tinyobj::index_t* corner = &shape.mesh.indices[offset];
-      const unsigned first = vertex(corner[0]);
-      unsigned previous = vertex(corner[1]);
-      for (std::size_t c = 2; c < count; ++c) {
-        const unsigned current = vertex(corner[c]);
-        mesh.triangles.emplace_back(first, previous, current);
-        position_triangles.emplace_back(corner[0].vertex_index, corner[c - 1].vertex_index,
-                                        corner[c].vertex_index);
-        previous = current;
-      }
-      offset += count;
+
+  for (std::size_t f = 0; f < in.faces.size(); ++f) {
+    const FaceRef& face = in.faces[f];
+    const std::size_t g = group_of[f];
+    corner_positions.clear();
+    for (std::uint32_t c = 0; c < face.count; ++c) {
+      corner_positions.push_back(position(face.corners[c].vertex_index));
+    }
+    const PolygonTriangulation cut = triangulate_polygon(corner_positions);
+    if (!cut.simple) not_simple.push_back(f);
+    // The face's vertices in corner order (so vertices are numbered in the order the file's
+    // corners first use them), then its triangles.
+    corner_vertices.clear();
+    for (std::uint32_t c = 0; c < face.count; ++c) {
+      corner_vertices.push_back(vertex(g, face.corners[c]));
+    }
+    for (const uvec3& t : cut.triangles) {
+      groups[g].mesh.triangles.emplace_back(corner_vertices[t.x], corner_vertices[t.y],
+                                            corner_vertices[t.z]);
+      groups[g].faces.push_back(std::uint32_t(f));
+      position_triangles.emplace_back(face.corners[t.x].vertex_index,
+                                      face.corners[t.y].vertex_index,
+                                      face.corners[t.z].vertex_index);
     }
   }
 
-  if (mesh.positions.size() > kMaxVertices) {
-    throw InputError(path, "",
-                     fmt::format("the mesh has {} distinct vertices; at most {} are supported",
-                                 mesh.positions.size(), kMaxVertices));
-  }
-
-  // Smooth normals over the OBJ's own positions, then handed to the vertices that need one.
   bool any_smooth = false;
-  for (const bool smooth : needs_smooth_normal) any_smooth = any_smooth || smooth;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    if (groups[g].mesh.positions.size() > kMaxVertices) {
+      throw InputError(path, "",
+                       fmt::format("the mesh has {} distinct vertices; at most {} are supported",
+                                   groups[g].mesh.positions.size(), kMaxVertices));
+    }
+    for (const bool smooth : builds[g].needs_smooth_normal) any_smooth = any_smooth || smooth;
+  }
+  // Smooth normals over the OBJ's own positions and all its faces, then handed to the vertices
+  // that need one.
   if (any_smooth) {
     Mesh by_position;
     by_position.positions.resize(position_count);
-    for (int p = 0; p < position_count; ++p) {
-      by_position.positions[p] =
-          vec3(attrib.vertices[3 * p], attrib.vertices[3 * p + 1], attrib.vertices[3 * p + 2]);
-    }
+    for (int p = 0; p < position_count; ++p) by_position.positions[p] = position(p);
     by_position.triangles = std::move(position_triangles);
     compute_smooth_normals(by_position);
-    for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
-      if (needs_smooth_normal[v]) mesh.normals[v] = by_position.normals[position_of[v]];
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      for (std::size_t v = 0; v < groups[g].mesh.normals.size(); ++v) {
+        if (builds[g].needs_smooth_normal[v]) {
+          groups[g].mesh.normals[v] = by_position.normals[builds[g].position_of[v]];
+        }
+      }
     }
   }
-  return mesh;
+  return not_simple;
+}
+
+// "1-4, 9, 12-13" from sorted numbers.
+std::string ranges(const std::vector<int>& numbers, std::size_t at_most = 6) {
+  std::string s;
+  std::size_t shown = 0;
+  for (std::size_t i = 0; i < numbers.size();) {
+    std::size_t j = i;
+    while (j + 1 < numbers.size() && numbers[j + 1] == numbers[j] + 1) ++j;
+    if (shown == at_most) return s + ", ...";
+    s += (s.empty() ? "" : ", ") +
+         (i == j ? std::to_string(numbers[i]) : fmt::format("{}-{}", numbers[i], numbers[j]));
+    ++shown;
+    i = j + 1;
+  }
+  return s;
+}
+
+}  // namespace
+
+ObjModel load_obj_model(const std::string& path) {
+  Parsed in;
+  parse(path, in);
+  const ObjScan& checked = in.scan;
+  ObjModel model;
+  model.face_count = in.faces.size();
+  model.face_lines = checked.face_lines;
+
+  for (std::size_t i = 0; i < in.materials.size(); ++i) {
+    const std::string& source = i < in.library.sources.size() ? in.library.sources[i] : path;
+    model.materials.push_back(map_material(in.materials[i], source));
+  }
+
+  // Groups: one per material id, in order of first use.
+  std::map<int, std::size_t> group_of_material;
+  std::vector<std::size_t> group_of(in.faces.size());
+  for (std::size_t f = 0; f < in.faces.size(); ++f) {
+    const int material = in.faces[f].material;
+    const auto [it, added] = group_of_material.try_emplace(material, model.groups.size());
+    if (added) {
+      ObjGroup group;
+      group.material = material;
+      if (material >= 0) group.material_name = in.materials[std::size_t(material)].name;
+      model.groups.push_back(std::move(group));
+    }
+    group_of[f] = it->second;
+  }
+  const std::vector<std::size_t> not_simple = build(in, group_of, model.groups, path);
+  for (ObjGroup& group : model.groups) {
+    std::vector<int> faces, lines;
+    for (const std::uint32_t f : group.faces) {
+      if (faces.empty() || faces.back() != int(f)) {
+        faces.push_back(int(f));
+        lines.push_back(checked.face_lines[f]);
+      }
+    }
+    const std::string what = group.material >= 0 ? fmt::format("usemtl \"{}\"", group.material_name)
+                                                 : std::string("no material");
+    group.summary =
+        fmt::format("{}: face{} {} of {} (line{} {})", what, faces.size() == 1 ? "" : "s",
+                    ranges(faces), in.faces.size(), lines.size() == 1 ? "" : "s", ranges(lines));
+  }
+
+  // Warnings: what the file has that is not drawn, or not as written.
+  std::vector<std::string>& w = model.warnings;
+  for (const auto& [name, line] : checked.mtllib_lines) {
+    if (std::find(in.library.missing.begin(), in.library.missing.end(), name) !=
+        in.library.missing.end()) {
+      w.push_back(
+          fmt::format("line {}: mtllib \"{}\": file not found (looked in {}); its "
+                      "materials are missing",
+                      line, name, fs::path(path).parent_path().string()));
+    }
+  }
+  for (const std::string& warning : in.library.warnings) w.push_back(warning);
+  std::map<std::string, int> defined;
+  for (std::size_t i = 0; i < in.materials.size(); ++i) defined.emplace(in.materials[i].name, 0);
+  for (const auto& [name, line] : checked.usemtl_lines) {
+    if (!defined.contains(name)) {
+      w.push_back(fmt::format(
+          "line {}: usemtl \"{}\": no such material in {}; its faces get the "
+          "object's material",
+          line, name,
+          checked.mtllib_lines.empty() ? "the file (it has no mtllib)" : "the mtllib files"));
+    }
+  }
+  if (checked.points > 0 || checked.lines > 0) {
+    std::vector<std::string> parts;
+    if (checked.points > 0) {
+      parts.push_back(fmt::format("{} points ('p', first at line {})", checked.points,
+                                  checked.first_point_line));
+    }
+    if (checked.lines > 0) {
+      parts.push_back(
+          fmt::format("{} lines ('l', first at line {})", checked.lines, checked.first_line_line));
+    }
+    w.push_back(fmt::format("{} not drawn: only faces are",
+                            parts.size() == 2 ? parts[0] + " and " + parts[1] : parts[0]));
+  }
+  if (!not_simple.empty()) {
+    std::vector<int> lines;
+    for (const std::size_t f : not_simple) lines.push_back(checked.face_lines[f]);
+    w.push_back(fmt::format(
+        "{} {} not a simple polygon (crossing itself, or without area; "
+        "line{} {}): triangulated anyway, {} triangles may overlap",
+        not_simple.size(), not_simple.size() == 1 ? "face is" : "faces are",
+        lines.size() == 1 ? "" : "s", ranges(lines), not_simple.size() == 1 ? "its" : "their"));
+  }
+  return model;
+}
+
+Mesh load_obj(const std::string& path) {
+  Parsed in;
+  parse(path, in);
+  std::vector<ObjGroup> groups(1);
+  build(in, std::vector<std::size_t>(in.faces.size(), 0), groups, path);
+  return std::move(groups[0].mesh);
 }
 
 }  // namespace rayster

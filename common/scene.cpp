@@ -74,6 +74,10 @@ std::string to_string(const Scene& scene) {
                                    "materials",
                                    scene.objects.size(), vertices, scene.triangle_count(),
                                    scene.lights.size(), scene.materials.size()));
+  if (!scene.warnings.empty()) {
+    s += field("warnings", std::to_string(scene.warnings.size()));
+    for (const std::string& w : scene.warnings) s += "  " + w + "\n";
+  }
   return s;
 }
 

@@ -46,8 +46,9 @@ struct Scene {
   CameraSettings camera;
   LightModel light_model;
   std::vector<Light> lights;
-  std::vector<Material> materials;  // index 0 is always present (the default material)
-  std::vector<Object> objects;      // objectID = index here
+  std::vector<Material> materials;    // index 0 is always present (the default material)
+  std::vector<Object> objects;        // objectID = index here
+  std::vector<std::string> warnings;  // what was read but is not drawn as written (OBJ, MTL)
 
   std::size_t triangle_count() const;
 };

@@ -639,7 +639,7 @@ class SceneReader {
     if (auto v = root.field("lights"))
       for (const Node& light : v->elements()) scene.lights.push_back(read_light(light));
     scene.materials = read_materials(root.field("materials"));
-    scene.objects = read_objects(root, scene.materials);
+    read_objects(root, scene);
     return scene;
   }
 
@@ -707,10 +707,12 @@ class SceneReader {
     return materials;
   }
 
+  // Only the scene's own materials have names an object can use; those read from an OBJ's .mtl
+  // follow them in Scene::materials.
   int material_index(const Node& n, const std::vector<Material>& materials) const {
     const std::string name = n.string();
     std::vector<std::string> defined;
-    for (std::size_t i = 0; i < materials.size(); ++i) {
+    for (std::size_t i = 0; i < materials.size() && materials[i].source.empty(); ++i) {
       if (materials[i].name == name) return int(i);
       defined.push_back(fmt::format("\"{}\"", materials[i].name));
     }
@@ -729,50 +731,124 @@ class SceneReader {
     object.name = shape_type_name(spec);
   }
 
-  // A mesh object: the OBJ file, with load_obj's own message re-wrapped to add the JSON place.
-  void read_mesh(const Node& n, Object& object) const {
-    const std::string path = resolve(n, "mesh");
-    try {
-      object.mesh = load_obj(path);
-    } catch (const InputError& e) {
-      n.fail(fmt::format("cannot load mesh \"{}\": {}", n.string(), one_line(e.what())));
+  // An OBJ material into Scene::materials (once per .mtl and name, however many objects use it),
+  // its texture read through the scene's cache; its warnings into the scene's. Returns its index.
+  int add_obj_material(const ObjMaterial& om, const std::string& place, Scene& scene) {
+    const auto key = std::make_pair(om.mtl_path, om.material.name);
+    if (const auto it = obj_materials_.find(key); it != obj_materials_.end()) return it->second;
+    Material m = om.material;
+    m.source = om.mtl_path;
+    if (!om.used.empty()) m.notes.push_back("used: " + join(om.used));
+    if (!om.ignored.empty()) m.notes.push_back("ignored: " + join(om.ignored));
+    std::vector<std::string> warnings = om.warnings;
+    if (!om.texture_path.empty()) {
+      auto& cached = textures_[om.texture_path];
+      if (!cached) {
+        try {
+          cached = Texture::load(om.texture_path);
+        } catch (const InputError& e) {
+          warnings.push_back(fmt::format("map_Kd {} cannot be read ({}); drawn without it",
+                                         om.texture_path, one_line(e.what())));
+        }
+      }
+      m.texture = cached;
     }
-    if (object.mesh.triangle_count() == 0)
-      n.fail(fmt::format("mesh \"{}\" has no triangles", n.string()));
-    object.source = n.string();
-    object.name = fs::path(object.source).stem().string();
+    for (const std::string& w : warnings) {
+      m.notes.push_back("warning: " + w);
+      scene.warnings.push_back(
+          fmt::format("{}: material \"{}\" of {}: {}", place, m.name, om.mtl_path, w));
+    }
+    scene.materials.push_back(std::move(m));
+    const int index = int(scene.materials.size() - 1);
+    obj_materials_.emplace(key, index);
+    return index;
   }
 
-  Object read_object(const Node& n, const std::vector<Material>& materials) const {
+  // A mesh object: the OBJ file, with load_obj_model's own message re-wrapped to add the JSON
+  // place. A file of several usemtl materials becomes one object per material, "NAME[material]",
+  // in the order the materials are first used (docs/scene-format.md, "OBJ meshes").
+  std::vector<Object> read_mesh_objects(const Node& n, Scene& scene) {
+    const Node mesh = *n.field("mesh");
+    const std::string path = resolve(mesh, "mesh");
+    ObjModel model;
+    try {
+      model = load_obj_model(path);
+    } catch (const InputError& e) {
+      mesh.fail(fmt::format("cannot load mesh \"{}\": {}", mesh.string(), one_line(e.what())));
+    }
+    const auto name = n.field("name");
+    const auto material = n.field("material");
+    const std::string base = name ? name->string() : fs::path(mesh.string()).stem().string();
+    const int scene_material = material ? material_index(*material, scene.materials) : -1;
+    for (const std::string& w : model.warnings)
+      scene.warnings.push_back(fmt::format("{}: {}: {}", mesh.path(), mesh.string(), w));
+    if (scene_material >= 0 && !model.materials.empty())
+      scene.warnings.push_back(fmt::format(
+          "{}: the scene's material \"{}\" wins over the {} material{} of {}'s mtllib",
+          material->path(), scene.materials[std::size_t(scene_material)].name,
+          model.materials.size(), model.materials.size() == 1 ? "" : "s", mesh.string()));
+    if (scene_material < 0)
+      for (std::size_t m = 0; m < model.materials.size(); ++m) {
+        const auto uses = [&](const ObjGroup& g) { return g.material == int(m); };
+        if (std::none_of(model.groups.begin(), model.groups.end(), uses))
+          scene.warnings.push_back(fmt::format(
+              "{}: {}: material \"{}\" of {} is used by no face", mesh.path(), mesh.string(),
+              model.materials[m].material.name, model.materials[m].mtl_path));
+      }
+    std::vector<Object> objects;
+    const bool split = model.groups.size() > 1;
+    for (ObjGroup& group : model.groups) {
+      if (group.mesh.triangle_count() == 0)  // never: every face has at least one triangle
+        mesh.fail(fmt::format("mesh \"{}\" has no triangles", mesh.string()));
+      Object object;
+      object.mesh = std::move(group.mesh);
+      object.name = split ? fmt::format("{}[{}]", base, group.material_name) : base;
+      object.source = split ? fmt::format("{}, {}", mesh.string(), group.summary) : mesh.string();
+      if (scene_material >= 0)
+        object.material = scene_material;
+      else if (group.material >= 0)
+        object.material =
+            add_obj_material(model.materials[std::size_t(group.material)], mesh.path(), scene);
+      objects.push_back(std::move(object));
+    }
+    return objects;
+  }
+
+  std::vector<Object> read_object(const Node& n, Scene& scene) {
     n.expect_fields({"name", "material", "shape", "mesh", "transform"});
     const auto shape = n.field("shape");
     const auto mesh = n.field("mesh");
     if (bool(shape) == bool(mesh))
       n.fail(fmt::format("an object needs exactly one of \"shape\" and \"mesh\"; this one has {}",
                          shape ? "both" : "neither"));
-    Object object;
-    if (shape)
-      read_shape_object(*shape, object);
-    else
-      read_mesh(*mesh, object);
-    if (auto v = n.field("name")) object.name = v->string();
-    if (auto v = n.field("material")) object.material = material_index(*v, materials);
-    if (auto v = n.field("transform")) object.model = read_transform(*v);
-    return object;
+    std::vector<Object> objects;
+    if (shape) {
+      objects.emplace_back();
+      read_shape_object(*shape, objects[0]);
+      if (auto v = n.field("name")) objects[0].name = v->string();
+      if (auto v = n.field("material")) objects[0].material = material_index(*v, scene.materials);
+    } else {
+      objects = read_mesh_objects(n, scene);
+    }
+    if (auto v = n.field("transform")) {
+      const mat4 model = read_transform(*v);
+      for (Object& object : objects) object.model = model;
+    }
+    return objects;
   }
 
-  std::vector<Object> read_objects(const Node& root, const std::vector<Material>& materials) {
+  void read_objects(const Node& root, Scene& scene) {
     const auto n = root.field("objects");
     if (!n) root.fail("a scene needs at least one object: there is no \"objects\" array");
-    std::vector<Object> objects;
-    for (const Node& object : n->elements()) objects.push_back(read_object(object, materials));
-    if (objects.empty()) n->fail("a scene needs at least one object: \"objects\" is empty");
-    return objects;
+    for (const Node& entry : n->elements())
+      for (Object& object : read_object(entry, scene)) scene.objects.push_back(std::move(object));
+    if (scene.objects.empty()) n->fail("a scene needs at least one object: \"objects\" is empty");
   }
 
   const std::string& file_;
   fs::path folder_;
   std::map<std::string, std::shared_ptr<const Texture>> textures_;
+  std::map<std::pair<std::string, std::string>, int> obj_materials_;  // (.mtl, name) -> index
 };
 
 }  // namespace

@@ -56,6 +56,7 @@ std::string to_string(const Light& l) {
 
 std::string to_string(const Material& m) {
   std::string s = quoted_or_unnamed(m.name) + "\n";
+  if (!m.source.empty()) s += field("from", m.source);
   s += field("emission", to_string(m.emission));
   s += field("ambient", to_string(m.ambient));
   s += field("diffuse", to_string(m.diffuse));
@@ -65,6 +66,13 @@ std::string to_string(const Material& m) {
   s += field("texture", m.texture ? fmt::format("{}, {} x {}, {}", m.texture->name(),
                                                 m.texture->width(), m.texture->height(), filter)
                                   : std::string("none"));
+  // A material from a .mtl: what of its entry was used, ignored, and warned about.
+  for (const std::string& note : m.notes) {
+    const std::size_t colon = note.find(": ");
+    const std::string kind = note.substr(0, colon);
+    const std::string rest = colon == std::string::npos ? "" : note.substr(colon + 2);
+    s += field(kind == "warning" ? "warning" : "MTL " + kind, rest);
+  }
   return s;
 }
 

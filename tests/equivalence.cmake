@@ -15,6 +15,9 @@
 set(RAYSTER_EQUIVALENCE_SIZE "320x240" CACHE STRING "Image size of the equivalence tests (WxH)")
 
 file(GLOB RAYSTER_EQUIVALENCE_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
+# Test scenes that are no showcase but must agree too: the OBJ cases of tests/data/obj (a concave
+# face, a 1000-corner face, UTF-16, two usemtl materials and a texture), all in one scene.
+list(APPEND RAYSTER_EQUIVALENCE_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/obj_cases.json)
 foreach(scene ${RAYSTER_EQUIVALENCE_SCENES})
   get_filename_component(name ${scene} NAME_WE)
   foreach(mode flat gouraud phong)

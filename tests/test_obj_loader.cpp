@@ -7,8 +7,12 @@
 
 #include "common/error.h"
 #include "common/obj_loader.h"
+#include "common/scene_loader.h"
+#include "tests/cli_support.h"
+#include "tests/polygon_checks.h"
 
 using namespace rayster;
+using namespace rayster::test;
 using Catch::Matchers::Contains;
 
 namespace {
@@ -175,4 +179,159 @@ TEST_CASE("an OBJ face with a word or a zero for an index is refused at its line
   const InputError zero = load_error("zero_index.obj");
   CHECK(zero.place() == "line 4");
   CHECK_THAT(zero.problem(), Contains("index 0"));
+}
+
+// --- Faces as they come: concave, long, in other encodings ---------------------------------------
+
+TEST_CASE("an OBJ concave face whose fan would overlap is tiled without overlaps", "[obj]") {
+  const Mesh m = load_obj(data("obj/concave_u.obj"));
+  REQUIRE(m.triangle_count() == 6);  // 8 corners, 6 triangles
+  REQUIRE(m.vertex_count() == 8);    // the corners stay shared
+  CHECK(largest_overlap(m.positions, m.triangles) < 1e-12);
+  CHECK(total_area(m.positions, m.triangles) == Approx(7.0));
+  CHECK(every_triangle_winds_with(m.positions, m.triangles, vec3(0, 0, 1)));
+  for (const vec3& n : m.normals) CHECK(glm::distance(n, vec3(0, 0, 1)) < 1e-6f);
+}
+
+TEST_CASE("an OBJ face of 1000 corners loads as 998 triangles that do not overlap", "[obj]") {
+  const Mesh m = load_obj(data("obj/flower_1000.obj"));
+  REQUIRE(m.vertex_count() == 1000);
+  REQUIRE(m.triangle_count() == 998);
+  CHECK(largest_overlap(m.positions, m.triangles) < 1e-9);
+  CHECK(total_area(m.positions, m.triangles) == Approx(polygon_area(m.positions)).epsilon(1e-6));
+  CHECK(every_triangle_winds_with(m.positions, m.triangles, vec3(0, 0, 1)));
+}
+
+TEST_CASE("an OBJ in UTF-16 with a byte-order mark is read like its UTF-8 text", "[obj]") {
+  const Mesh le = load_obj(data("obj/arrow_utf16le.obj"));
+  const Mesh be = load_obj(data("obj/arrow_utf16be.obj"));
+  REQUIRE(le.triangle_count() == 3);  // the arrow head's 5 corners
+  CHECK(le.positions == be.positions);
+  CHECK(le.triangles == be.triangles);
+  CHECK(le.positions[4] == vec3(-0.2f, 0.0f, 0.0f));
+  CHECK(largest_overlap(le.positions, le.triangles) < 1e-12);
+  CHECK(total_area(le.positions, le.triangles) == Approx(polygon_area(le.positions)));
+}
+
+TEST_CASE("an OBJ with NUL bytes or in UTF-32 is refused saying what it looks like", "[obj]") {
+  const InputError no_bom = load_error("obj/utf16_no_bom.obj");
+  CHECK(no_bom.place() == "line 1");
+  CHECK_THAT(no_bom.problem(),
+             Contains("NUL byte") && Contains("UTF-16 without a byte-order mark"));
+  const InputError nul = load_error("obj/nul_byte.obj");
+  CHECK(nul.place() == "line 4");
+  CHECK_THAT(nul.problem(), Contains("byte 24 is a NUL byte") && Contains("not a text file"));
+  CHECK_THAT(load_error("obj/utf32.obj").problem(), Contains("UTF-32"));
+}
+
+TEST_CASE("an OBJ of points and lines only is refused naming what it has", "[obj]") {
+  const InputError e = load_error("obj/points_lines.obj");
+  CHECK_THAT(e.problem(), Contains("4 vertex positions, 4 points ('p') and 2 lines ('l'), no "
+                                   "faces"));
+}
+
+// --- Materials
+// ------------------------------------------------------------------------------------
+
+TEST_CASE("an OBJ of two usemtl materials gives one group each, faces in file order", "[obj]") {
+  const ObjModel model = load_obj_model(data("obj/two_materials.obj"));
+  REQUIRE(model.face_count == 6);
+  REQUIRE(model.groups.size() == 2);
+  const ObjGroup& crate = model.groups[0];  // used first, by face 0
+  const ObjGroup& paint = model.groups[1];
+  CHECK(crate.material_name == "crate");
+  CHECK(paint.material_name == "paint");
+  CHECK(crate.faces == std::vector<std::uint32_t>{0, 0, 2, 2, 5, 5});
+  CHECK(paint.faces == std::vector<std::uint32_t>{1, 1, 3, 3, 4, 4});
+  CHECK(crate.summary == "usemtl \"crate\": faces 0, 2, 5 of 6 (lines 19, 25, 33)");
+  // Each triangle is where its face is: the face's outward axis.
+  const vec3 axis[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (const ObjGroup* g : {&crate, &paint}) {
+    REQUIRE(g->mesh.triangle_count() == g->faces.size());
+    for (std::size_t t = 0; t < g->faces.size(); ++t) {
+      const vec3 n = glm::normalize(face_normal(g->mesh, g->mesh.triangles[t]));
+      CHECK(glm::distance(n, axis[g->faces[t]]) < 1e-6f);
+    }
+  }
+  // Texture coordinates follow the corners: face 0's first corner is vt 1 = (0, 0).
+  CHECK(crate.mesh.texcoords[crate.mesh.triangles[0].x] == vec2(0, 0));
+}
+
+TEST_CASE("OBJ materials map onto glMaterial, saying what was used and ignored", "[obj]") {
+  const ObjModel model = load_obj_model(data("obj/two_materials.obj"));
+  REQUIRE(model.materials.size() == 3);
+  const ObjMaterial& crate = model.materials[0];
+  const ObjMaterial& paint = model.materials[1];
+  const ObjMaterial& glass = model.materials[2];
+  CHECK(crate.material.name == "crate");
+  CHECK(crate.mtl_path == data("obj/materials/two_materials.mtl"));
+  // map_Kd is relative to the .mtl, in its own folder, not the OBJ's.
+  CHECK(crate.texture_path == data("obj/materials/tex/checker8.png"));
+  CHECK(crate.material.diffuse == vec4(1, 1, 1, 1));
+  CHECK(crate.material.ambient == vec4(0.2f, 0.2f, 0.2f, 1));
+  CHECK(crate.material.specular == vec4(0, 0, 0, 1));  // illum 1: no highlights
+  CHECK(paint.material.diffuse == vec4(0.7f, 0.1f, 0.1f, 1));
+  CHECK(paint.material.specular == vec4(0.5f, 0.5f, 0.5f, 1));
+  CHECK(paint.material.shininess == 128.0f);  // Ns 300, clamped to GL's range
+  CHECK(paint.material.emission == vec4(0, 0, 0, 1));
+  const auto joined = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += x + "; ";
+    return s;
+  };
+  CHECK_THAT(joined(crate.used), Contains("map_Kd tex/checker8.png") && Contains("illum 1"));
+  CHECK_THAT(joined(paint.used), Contains("Ns 300 (clamped to 128"));
+  CHECK_THAT(joined(paint.ignored), Contains("Ni 1.45"));
+  CHECK(paint.warnings.empty());
+  CHECK(glass.material.diffuse.w == Approx(0.3f));
+  CHECK_THAT(joined(glass.warnings), Contains("d 0.3: transparency is not drawn") &&
+                                         Contains("illum 4") && Contains("bump map"));
+}
+
+TEST_CASE("a scene draws a two-material OBJ as one object per material", "[obj][scene]") {
+  const Scene scene = load_scene(data("scenes/obj_materials.json"));
+  REQUIRE(scene.objects.size() == 4);
+  CHECK(scene.objects[0].name == "box[crate]");
+  CHECK(scene.objects[1].name == "box[paint]");
+  const Material& crate = scene.materials.at(std::size_t(scene.objects[0].material));
+  const Material& paint = scene.materials.at(std::size_t(scene.objects[1].material));
+  CHECK(crate.name == "crate");
+  CHECK(crate.source == data("obj/materials/two_materials.mtl"));
+  REQUIRE(crate.texture != nullptr);
+  CHECK(crate.texture->width() == 8);
+  CHECK(paint.name == "paint");
+  CHECK(paint.texture == nullptr);
+  // The second object names a scene material: it wins, for every group (the split stays, so
+  // objectIDs do not depend on the material field).
+  CHECK(scene.objects[2].name == "plain[crate]");
+  CHECK(scene.objects[3].name == "plain[paint]");
+  CHECK(scene.materials.at(std::size_t(scene.objects[2].material)).name == "grey");
+  CHECK(scene.materials.at(std::size_t(scene.objects[3].material)).name == "grey");
+  CHECK(scene.materials.size() == 4);  // default, grey, crate, paint (glass is used by no face)
+  std::string warnings;
+  for (const std::string& w : scene.warnings) warnings += w + "\n";
+  CHECK_THAT(warnings, Contains("the scene's material \"grey\" wins"));
+}
+
+TEST_CASE("rayster info lists an OBJ's materials, what of each was used, and the warnings",
+          "[obj][cli]") {
+  const rayster::testing::TempDir dir("obj-info");
+  const rayster::testing::Run run =
+      rayster::testing::run_rayster(dir, "info \"" + data("scenes/obj_materials.json") + "\"");
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.out, Contains("\"box[crate]\": ../obj/two_materials.obj, usemtl \"crate\": faces "
+                               "0, 2, 5 of 6 (lines 19, 25, 33)"));
+  CHECK_THAT(run.out, Contains("from         " + data("obj/materials/two_materials.mtl")));
+  CHECK_THAT(run.out, Contains("MTL used     Ka 0.2 0.2 0.2, Kd 1 1 1, illum 1, map_Kd "
+                               "tex/checker8.png"));
+  CHECK_THAT(run.out, Contains("MTL ignored  Ni 1.45 (refraction)"));
+  CHECK_THAT(run.out,
+             Contains("warnings     2") && Contains("the scene's material \"grey\" wins") &&
+                 Contains("material \"glass\" of " + data("obj/materials/two_materials.mtl") +
+                          " is used by no face"));
+  // A render says there are warnings, in one line, and renders.
+  const rayster::testing::Run render = rayster::testing::run_rayster(
+      dir, "raster \"" + data("scenes/obj_materials.json") + "\" --size 64x48 -o out.png");
+  CHECK(render.exit_code == 0);
+  CHECK_THAT(render.err, Contains("2 warnings about its OBJ and MTL files"));
 }
