@@ -71,6 +71,22 @@ if(RAYSTER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer harnesses for the fuzz preset (fuzz/; clang only).
+option(RAYSTER_FUZZ "Build the libFuzzer harnesses (clang; implies ASan + UBSan)" OFF)
+if(RAYSTER_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(RAYSTER_FUZZ)
+  # Only the loaders and their harnesses (fuzz/); common/'s vector code is GCC's.
+  file(READ ${PROJECT_SOURCE_DIR}/scenes/default.json RAYSTER_DEFAULT_SCENE_JSON)
+  configure_file(common/default_scene_json.cpp.in common/default_scene_json.cpp @ONLY)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 add_subdirectory(common)
 add_subdirectory(raycast)
 add_subdirectory(raster)

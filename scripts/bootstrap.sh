@@ -4,6 +4,8 @@
 #   scripts/bootstrap.sh run    install what is missing, build, render the built-in default
 #                               scene both ways and compare (report in rayster-out/compare/)
 #   scripts/bootstrap.sh test   install what is missing, build, run every test (ctest)
+#   scripts/bootstrap.sh fuzz   build the libFuzzer harnesses (fuzz/, clang) and run each for
+#                               RAYSTER_FUZZ_SECONDS (default 60); fails on a crash or a hang
 #
 # Only Debian packages are fetched (apt-get, skipped when everything is present); the build
 # itself downloads nothing. Set RAYSTER_PRESET=debug|asan to build another preset.
@@ -46,6 +48,36 @@ build() {
   cmake --build --preset "$preset" -j "$(nproc)"
 }
 
+fuzz_packages=(clang libclang-rt-14-dev)
+
+run_fuzzers() {
+  packages=("${packages[@]}" "${fuzz_packages[@]}")
+  install_missing_packages
+  echo "== configuring and building the fuzzers (preset fuzz)"
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz -j "$(nproc)"
+  local seconds="${RAYSTER_FUZZ_SECONDS:-60}" dir="build/fuzz/fuzz" failed=0
+  for corpus in fuzz/corpus/*/; do
+    local name
+    name="fuzz_$(basename "$corpus")"
+    # The committed seeds stay as they are: the run grows a copy of them.
+    local work="build/fuzz/run/$name"
+    rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
+    cp "$corpus"* "$work/corpus/"
+    echo "== $name for ${seconds} s"
+    if ! "$dir/$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+        -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" \
+        >"$work/log.txt" 2>&1; then
+      echo "!! $name found a problem (log: $work/log.txt, input: $work/artifacts/):"
+      grep -E "ERROR|SUMMARY|not an InputError|runtime error" "$work/log.txt" | head -5
+      failed=1
+    else
+      grep -E "^stat::number_of_executed_units" "$work/log.txt" | sed "s/^/   /"
+    fi
+  done
+  return "$failed"
+}
+
 case "$mode" in
   run)
     install_missing_packages
@@ -64,8 +96,11 @@ case "$mode" in
     echo "== running every test"
     ctest --preset "$preset"
     ;;
+  fuzz)
+    run_fuzzers
+    ;;
   *)
-    echo "usage: scripts/bootstrap.sh run|test" >&2
+    echo "usage: scripts/bootstrap.sh run|test|fuzz" >&2
     exit 2
     ;;
 esac
