@@ -1,8 +1,10 @@
 // error.h: one kind of error for bad input, carrying the file, the place and the problem.
 //
 // Every loader throws InputError; the `rayster` program prints what() once and exits 2.
+// what() is always one line of readable length: the parts are passed through printable().
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +24,14 @@ class InputError : public std::runtime_error {
  private:
   std::string file_, place_, problem_;
 };
+
+// Text as a one-line message may echo it: control characters escaped (\n, \r, \t, \xNN), bytes
+// that are not UTF-8 shown as \xNN, and cut after `max_chars` characters with an ellipsis.
+std::string printable(const std::string& text, std::size_t max_chars);
+
+// How many characters of a file name or a place an InputError's message shows (the problem
+// gets twice as many); a longer one is cut with an ellipsis.
+inline constexpr std::size_t kMaxMessagePart = 160;
 
 // Exit code for bad input (DESIGN.md / the issues: "one message, exit 2").
 inline constexpr int kExitBadInput = 2;

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/polygon.h"
 
 namespace rayster {
@@ -96,26 +97,7 @@ std::string utf16_to_utf8(const std::string& path, const std::string& bytes, con
 // dropped, UTF-16 with one is converted; UTF-32 and NUL bytes (binary files, UTF-16 without a
 // byte-order mark) are refused by name, rather than parsed into "no faces".
 std::string read_text(const std::string& path, const char* kind) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) throw InputError(path, "", "file not found");
-  if (fs::is_directory(status)) {
-    throw InputError(path, "", fmt::format("is a directory, not an {} file", kind));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot be opened for reading");
-  std::string result;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec) {
-    result.resize(std::size_t(size));
-    in.read(result.data(), std::streamsize(size));
-    if (std::uintmax_t(in.gcount()) != size) throw InputError(path, "", "cannot be read");
-  } else {  // not a regular file (a pipe, say): read to the end
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw InputError(path, "", "cannot be read");
-    result = std::move(text).str();
-  }
+  std::string result = read_regular_file(path, fmt::format("the {} file", kind), kMaxMeshFileBytes);
   const auto starts = [&](std::string_view mark) { return result.rfind(mark, 0) == 0; };
   using namespace std::string_view_literals;
   if (starts("\x00\x00\xFE\xFF"sv) || starts("\xFF\xFE\x00\x00"sv)) {

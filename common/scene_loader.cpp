@@ -27,7 +27,9 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/obj_loader.h"
+#include "common/scene_numbers.h"
 #include "common/texture.h"
 
 namespace rayster {
@@ -277,6 +279,11 @@ class Node {
     if (!std::isfinite(d) || std::abs(d) > double(std::numeric_limits<float>::max()))
       fail(fmt::format("number {} is too large (a float holds at most {:g})", value_->dump(),
                        std::numeric_limits<float>::max()));
+    // A denormal float loses precision and turns into infinity when divided by.
+    if (d != 0.0 && std::abs(d) < double(std::numeric_limits<float>::min()))
+      fail(
+          fmt::format("number {} is too small for a float (use 0, or a magnitude of at least {:g})",
+                      value_->dump(), std::numeric_limits<float>::min()));
     return float(d);
   }
   float positive() const {
@@ -634,10 +641,23 @@ class SceneReader {
     Scene scene;
     scene.path = file_;
     if (auto v = root.field("image")) scene.image = read_image(*v);
-    if (auto v = root.field("camera")) scene.camera = read_camera(*v);
-    if (auto v = root.field("light_model")) scene.light_model = read_light_model(*v);
+    const auto camera_node = root.field("camera");
+    if (camera_node) scene.camera = read_camera(*camera_node);
+    // Numbers that are each in range can still overflow in the matrices and rays built from
+    // them (common/scene_numbers.h).
+    if (auto problem = camera_problem(scene.camera, scene.image.width, scene.image.height))
+      (camera_node ? *camera_node : root).fail(*problem);
+    const Camera camera(scene.camera, scene.image.width, scene.image.height);
+    if (auto v = root.field("light_model")) {
+      scene.light_model = read_light_model(*v);
+      if (auto problem = color_problem(scene.light_model.ambient))
+        v->place_of({"ambient"}).fail(*problem);
+    }
     if (auto v = root.field("lights"))
-      for (const Node& light : v->elements()) scene.lights.push_back(read_light(light));
+      for (const Node& light : v->elements()) {
+        scene.lights.push_back(read_light(light));
+        if (auto problem = light_problem(scene.lights.back(), camera)) light.fail(*problem);
+      }
     scene.materials = read_materials(root.field("materials"));
     read_objects(root, scene);
     return scene;
@@ -655,6 +675,9 @@ class SceneReader {
                          resolved.string()));
     if (fs::is_directory(resolved, ec))
       n.fail(fmt::format("{} \"{}\" is a folder, not a file", what, written));
+    if (fs::status(resolved, ec).type() != fs::file_type::regular)
+      n.fail(fmt::format("{} \"{}\" is not a regular file (a device, a FIFO or a socket)", what,
+                         written));
     return resolved.string();
   }
 
@@ -676,10 +699,13 @@ class SceneReader {
         {"emission", "ambient", "diffuse", "specular", "shininess", "texture", "texture_filter"});
     Material m;
     m.name = name;
-    if (auto v = n.field("emission")) m.emission = v->color();
-    if (auto v = n.field("ambient")) m.ambient = v->color();
-    if (auto v = n.field("diffuse")) m.diffuse = v->color();
-    if (auto v = n.field("specular")) m.specular = v->color();
+    for (auto [field, color] :
+         {std::pair{"emission", &m.emission}, std::pair{"ambient", &m.ambient},
+          std::pair{"diffuse", &m.diffuse}, std::pair{"specular", &m.specular}})
+      if (auto v = n.field(field)) {
+        *color = v->color();
+        if (auto problem = color_problem(*color)) v->fail(*problem);
+      }
     if (auto v = n.field("shininess")) m.shininess = v->real_between(0.0f, 128.0f);
     if (auto v = n.field("texture")) m.texture = texture(*v);
     if (auto v = n.field("texture_filter"))
@@ -841,7 +867,11 @@ class SceneReader {
     const auto n = root.field("objects");
     if (!n) root.fail("a scene needs at least one object: there is no \"objects\" array");
     for (const Node& entry : n->elements())
-      for (Object& object : read_object(entry, scene)) scene.objects.push_back(std::move(object));
+      for (Object& object : read_object(entry, scene)) {
+        if (auto problem = transform_problem(object.model, object.mesh))
+          entry.place_of({"transform"}).fail(*problem);
+        scene.objects.push_back(std::move(object));
+      }
     if (scene.objects.empty()) n->fail("a scene needs at least one object: \"objects\" is empty");
   }
 
@@ -859,21 +889,7 @@ Scene parse_scene(const std::string& json_text, const std::string& path) {
 }
 
 Scene load_scene(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec))
-    throw InputError(path, "", "cannot read file: it is a folder, not a file");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw InputError(path, "",
-                     std::string("cannot read file: ") +
-                         (err != 0 ? std::strerror(err) : "it cannot be opened"));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "cannot read file: read error");
-  return parse_scene(text.str(), path);
+  return parse_scene(read_regular_file(path, "file", kMaxSceneFileBytes), path);
 }
 
 Scene default_scene() {

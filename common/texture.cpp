@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace rayster {
 
@@ -33,6 +34,7 @@ inline float repeat(float s) {
 }  // namespace
 
 std::shared_ptr<const Texture> Texture::load(const std::string& path) {
+  require_regular_file(path, "the texture image", kMaxTextureFileBytes);
   // PNG and TIFF store colour unassociated with alpha; OpenImageIO would premultiply it on
   // read. GL_MODULATE wants the values as stored, so ask it not to.
   OIIO::ImageSpec config;

@@ -125,11 +125,11 @@ TEST_CASE("an OBJ where only some faces have normals gets smooth normals everywh
 TEST_CASE("a missing OBJ file is refused naming the file", "[obj]") {
   const InputError e = load_error("no_such_file.obj");
   CHECK(e.file() == data("no_such_file.obj"));
-  CHECK_THAT(e.what(), Contains("no_such_file.obj") && Contains("not found"));
+  CHECK_THAT(e.what(), Contains("no_such_file.obj") && Contains("No such file or directory"));
 }
 
 TEST_CASE("a directory given as an OBJ file is refused", "[obj]") {
-  CHECK_THROWS_WITH(load_obj(std::string(RAYSTER_TEST_DIR) + "/data"), Contains("is a directory"));
+  CHECK_THROWS_WITH(load_obj(std::string(RAYSTER_TEST_DIR) + "/data"), Contains("is a folder"));
 }
 
 TEST_CASE("an empty OBJ file is refused as empty", "[obj]") {
