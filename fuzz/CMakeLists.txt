@@ -4,7 +4,8 @@
 #
 # The loaders are built again here from their own sources: the rest of rayster_common (the
 # fragment stage's vector code) is written for GCC and is not what the harnesses test.
-set(RAYSTER_FUZZ_SOURCES camera.cpp error.cpp math.cpp mesh.cpp obj_loader.cpp scene.cpp
+set(RAYSTER_FUZZ_SOURCES camera.cpp error.cpp input_file.cpp math.cpp mesh.cpp obj_loader.cpp
+                         polygon.cpp scene.cpp scene_numbers.cpp
                          scene_loader.cpp shapes.cpp teapot.cpp texture.cpp)
 list(TRANSFORM RAYSTER_FUZZ_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/common/)
 add_library(rayster_fuzz_loaders STATIC ${RAYSTER_FUZZ_SOURCES}
