@@ -1,5 +1,5 @@
 // cmd_gl.cpp: `rayster gl [SCENE] -o OUT.png [--aov OUT.exr] [--shading flat|gouraud|phong]
-// [--size WxH] [--threads N] [--cull none|back] [--verbose]`.
+// [--size WxH] [--threads N] [--cull none|back] [--verbose] [--spot-on-directional]`.
 //
 // The third opinion: the same scene rendered by real OpenGL (OSMesa; llvmpipe here) from the
 // common Frame (gl/renderer.h, docs/gl.md). The shared work (options, scene, outputs) is
@@ -21,6 +21,7 @@ namespace {
 struct GlArgs {
   RenderArgs render;
   bool verbose = false;
+  bool spot_on_directional = false;
 };
 
 void run_gl(GlArgs& args) {
@@ -29,10 +30,15 @@ void run_gl(GlArgs& args) {
                      "is not available for gl: OpenGL cannot show its steps "
                      "(use rayster raster --explain X,Y)");
   Scene scene = prepare(args.render);
+  if (args.spot_on_directional && args.render.options.shading == ShadingMode::Phong)
+    throw InputError("", "--spot-on-directional",
+                     "needs GL's own lighting: use --shading gouraud or flat (phong is Rayster's "
+                     "GLSL program, which follows the seed)");
   // llvmpipe reads LP_NUM_THREADS when the first context is made (gl/context.h).
   gl::set_llvmpipe_threads(args.render.options.threads);
   const Frame frame = make_frame(scene, args.render.options);
   gl::GlRenderer renderer(frame);
+  renderer.set_spot_on_directional(args.spot_on_directional);
   if (args.verbose) {
     const gl::GlInfo& info = renderer.info();
     fmt::print("GL_RENDERER: {}\nGL_VERSION: {}\n", info.renderer, info.version);
@@ -56,6 +62,9 @@ void add_gl_command(CLI::App& app) {
       "glMaterial, GL_LIGHTING (gouraud, flat) or a GLSL program (phong); AOVs read back");
   add_render_options(*cmd, args->render);
   cmd->add_flag("-v,--verbose", args->verbose, "Print GL_RENDERER, GL_VERSION and GL's limits");
+  cmd->add_flag("--spot-on-directional", args->spot_on_directional,
+                "Pass directional lights' spot cutoff to GL as written (real OpenGL applies the "
+                "cone to them; the seed, Rayster and the default here ignore it); gouraud or flat");
   cmd->callback([args] { run_gl(*args); });
 }
 

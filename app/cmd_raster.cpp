@@ -1,13 +1,15 @@
 // cmd_raster.cpp: `rayster raster [SCENE] -o OUT.png [--aov OUT.exr] [--shading ...]
 // [--interp perspective|affine] [--size WxH] [--threads N] [--cull none|back]
 // [--no-depth-test] [--terms OUT.exr] [--path fast|reference] [--counters [--json]]
-// [--explain X,Y [--json]] [--steps DIR [--every N]]`.
+// [--explain X,Y [--json]] [--steps DIR [--every N]]
+// [--order submission|reverse|shuffle[:SEED]] [--profile ROW]`.
 //
 // The shared work (options, scene, outputs) is app/render_cli.h's; this file adds the
 // rasterizer's own options, renders, explains or writes the steps (raster/, docs/raster.md).
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 
+#include <charconv>
 #include <memory>
 #include <optional>
 
@@ -33,7 +35,27 @@ struct RasterArgs {
   int every = 1;
   bool every_given = false;
   std::string terms;  // --terms OUT.exr ("" = none)
+  std::string order = "submission";
 };
+
+// "submission", "reverse", "shuffle" or "shuffle:SEED" (a whole number).
+raster::Order parse_order(const std::string& text) {
+  using raster::DrawOrder;
+  if (text == "submission") return {DrawOrder::Submission, 0};
+  if (text == "reverse") return {DrawOrder::Reverse, 0};
+  if (text == "shuffle") return {DrawOrder::Shuffle, 1};
+  if (text.starts_with("shuffle:")) {
+    const std::string seed = text.substr(8);
+    std::uint64_t value = 0;
+    const char* end = seed.data() + seed.size();
+    auto [ptr, ec] = std::from_chars(seed.data(), end, value);
+    if (!seed.empty() && ec == std::errc() && ptr == end) return {DrawOrder::Shuffle, value};
+  }
+  throw InputError("", "--order",
+                   fmt::format("expected submission, reverse, shuffle or shuffle:SEED (SEED a "
+                               "whole number), got \"{}\"",
+                               text));
+}
 
 void run_raster(RasterArgs& args) {
   // Everything that can be wrong with the input is found here, before any work or output.
@@ -42,6 +64,10 @@ void run_raster(RasterArgs& args) {
   args.render.options.interp = interp;
   raster::RasterOptions options;
   options.depth_test = !args.no_depth_test;
+  options.order = parse_order(args.order);
+  if (args.render.explain_pixel && options.order.kind != raster::DrawOrder::Submission)
+    throw InputError("", "--order",
+                     "cannot be combined with --explain, which follows the submission order");
   raster::StepsOptions steps{args.steps, args.every};
   if (args.every_given && args.steps.empty())
     throw InputError("", "--every", "goes with --steps DIR");
@@ -66,10 +92,11 @@ void run_raster(RasterArgs& args) {
       fmt::print("{}", raster::to_string(e, frame));
   }
   const bool reference = args.render.options.path == RenderPath::Reference;
-  if (!args.render.output.empty() || !args.terms.empty() || args.render.counters) {
+  if (!args.render.output.empty() || !args.terms.empty() || args.render.counters ||
+      args.render.profile_row) {
     raster::RasterOptions render_options = options;
     render_options.keep_hits = !args.terms.empty();  // the visibility buffer, for --terms only
-    render_options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
+    render_options.aovs = args.render.needs_aovs();  // the PNG needs the colour only
     raster::Rasterizer rasterizer(render_options);
     Framebuffer reference_fb;
     HitBuffer reference_hits;
@@ -127,6 +154,11 @@ void add_raster_command(CLI::App& app) {
                   fmt::format("With --steps: triangles per frame (at most {} frames)",
                               raster::kMaxStepFrames))
       ->each([args](const std::string&) { args->every_given = true; })
+      ->capture_default_str();
+  cmd->add_option("--order", args->order,
+                  "The order the triangles are drawn in: submission (object by object, primID "
+                  "by primID), reverse, or shuffle[:SEED]; the final image is the same in every "
+                  "order (with --steps the frames are not)")
       ->capture_default_str();
   cmd->add_option("--terms", args->terms,
                   "Also write the lighting equation's terms (emission, global ambient, per light "

@@ -56,7 +56,7 @@ void run_warped(RaycastArgs& args) {
   raycast::RaycastOptions options;
   options.robust = args.robust;
   options.progress = !args.render.quiet;
-  options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
+  options.aovs = args.render.needs_aovs();  // the PNG needs the colour only
   HitBuffer hits;                           // the visibility buffer, kept only for --terms
   const Framebuffer fb =
       raycast::render_warped(warped, options, args.terms.empty() ? nullptr : &hits);
@@ -84,11 +84,12 @@ void run_raycast(RaycastArgs& args) {
     }
   }
   const bool reference = args.render.options.path == RenderPath::Reference;
-  if (!args.render.output.empty() || !args.terms.empty() || args.render.counters) {
+  if (!args.render.output.empty() || !args.terms.empty() || args.render.counters ||
+      args.render.profile_row) {
     raycast::RaycastOptions options;
     options.robust = args.robust;
     options.progress = !args.render.quiet && !args.render.json;
-    options.aovs = !args.render.aov.empty();  // the PNG needs the colour only
+    options.aovs = args.render.needs_aovs();  // the PNG needs the colour only
     HitBuffer hits;                           // the visibility buffer, kept only for --terms
     HitBuffer* keep = args.terms.empty() ? nullptr : &hits;
     RenderCounters counters;

@@ -33,6 +33,9 @@ void add_render_options(CLI::App& cmd, RenderArgs& args) {
                  "Explain pixel X,Y (image coordinates: column, row from the top) step by step");
   cmd.add_flag("--json", args.json, "With --explain: print the explanation as JSON");
   cmd.add_flag("-q,--quiet", args.quiet, "Print nothing but errors");
+  cmd.add_option("--profile", args.profile,
+                 "Print image row ROW (0 at the top) as CSV on standard output: a header, then "
+                 "one line per pixel with its colour, eye depth Z, objectID, primID and normal");
 }
 
 void add_path_options(CLI::App& cmd, RenderArgs& args) {
@@ -139,10 +142,16 @@ Scene prepare(RenderArgs& args) {
   if (!args.explain.empty()) args.explain_pixel = parse_pixel(args.explain, "--explain");
   if (args.json && !args.explain_pixel && !args.counters)
     throw InputError("", "--json", "goes with --explain X,Y or --counters");
-  if (args.output.empty() && !args.explain_pixel && !args.counters)
+  if (!args.profile.empty()) {
+    if (args.explain_pixel)
+      throw InputError("", "--profile", "cannot be combined with --explain (both print to stdout)");
+    args.profile_row = parse_int(args.profile, "--profile", "a row number");
+    args.quiet = true;  // standard output is the CSV alone
+  }
+  if (args.output.empty() && !args.explain_pixel && !args.counters && !args.profile_row)
     throw InputError("", "-o",
-                     "an output image is required (-o OUT.png), unless --explain X,Y or "
-                     "--counters is given");
+                     "an output image is required (-o OUT.png), unless --explain X,Y, "
+                     "--counters or --profile ROW is given");
 
   // Check every output before the (possibly long) render, so a bad path fails at once.
   if (!args.output.empty()) check_output(args.output, "-o", ".png", args.scene_path);
@@ -163,7 +172,24 @@ Scene prepare(RenderArgs& args) {
                       p.y, scene.image.width, scene.image.height, scene.image.width - 1,
                       scene.image.height - 1));
   }
+  if (args.profile_row && (*args.profile_row < 0 || *args.profile_row >= scene.image.height))
+    throw InputError(
+        "", "--profile",
+        fmt::format("row {} is outside the {}x{} image (rows 0 to {})", *args.profile_row,
+                    scene.image.width, scene.image.height, scene.image.height - 1));
   return scene;
+}
+
+void print_profile(const Framebuffer& fb, int row) {
+  std::string out = "x,y,R,G,B,A,Z,objectID,primID,N.x,N.y,N.z\n";
+  for (int x = 0; x < fb.width; ++x) {
+    const std::size_t i = fb.index(x, row);
+    const vec4& c = fb.color[i];
+    const vec3& n = fb.normal[i];
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", x, row, c.x, c.y, c.z, c.w, fb.z[i],
+                       fb.object_id[i], fb.prim_id[i], n.x, n.y, n.z);
+  }
+  fmt::print("{}", out);
 }
 
 void write_outputs(const RenderArgs& args, const Framebuffer& fb) {
@@ -173,6 +199,7 @@ void write_outputs(const RenderArgs& args, const Framebuffer& fb) {
     if (!args.output.empty()) fmt::print("wrote {}\n", args.output);
     if (!args.aov.empty()) fmt::print("wrote {}\n", args.aov);
   }
+  if (args.profile_row) print_profile(fb, *args.profile_row);
 }
 
 }  // namespace rayster::app

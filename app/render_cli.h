@@ -1,6 +1,6 @@
 // render_cli.h: the command-line options every render subcommand shares (raycast, raster, ...):
 //   [SCENE] -o OUT.png [--aov OUT.exr] [--shading flat|gouraud|phong] [--size WxH]
-//   [--threads N] [--cull none|back] [--explain X,Y [--json]]
+//   [--threads N] [--cull none|back] [--explain X,Y [--json]] [--profile ROW]
 // and the shared work around a render: load the scene (or the built-in default), apply
 // --size, check output paths before rendering, write the outputs atomically.
 #pragma once
@@ -29,9 +29,14 @@ struct RenderArgs {
   bool quiet = false;
   std::string path = "fast";  // --path fast|reference (raycast, raster)
   bool counters = false;      // --counters (raycast, raster): through the reference path
+  std::string profile;  // --profile ROW ("" = none)
 
   RenderOptions options;  // parsed from the strings above by prepare()
   std::optional<ivec2> explain_pixel;
+  std::optional<int> profile_row;
+
+  // The render must keep every AOV (--aov, --profile), not only the colour.
+  bool needs_aovs() const { return !aov.empty() || profile_row.has_value(); }
 };
 
 // Adds the shared options to a subcommand. `output_required`: -o must be given unless
@@ -45,7 +50,7 @@ void add_path_options(CLI::App& cmd, RenderArgs& args);
 // --size, checks the explain pixel against the image and that the outputs can be written.
 Scene prepare(RenderArgs& args);
 
-// Writes the PNG (and the EXR if asked) atomically.
+// Writes the PNG (and the EXR if asked) atomically; with --profile ROW, prints that row as CSV.
 void write_outputs(const RenderArgs& args, const Framebuffer& fb);
 
 // "WxH" -> (W, H); throws InputError naming `option`.
@@ -55,6 +60,11 @@ void note_scene_warnings(const Scene& scene);
 
 ivec2 parse_size(const std::string& text, const std::string& option);
 // "X,Y" -> (X, Y); throws InputError naming `option`.
+// --profile ROW: one scanline of the rendered AOVs as CSV on standard output, a header line
+// (x,y,R,G,B,A,Z,objectID,primID,N.x,N.y,N.z) then one line per pixel, left to right. Floats
+// are printed with the fewest digits that read back to the same float; Z is inf on background.
+void print_profile(const Framebuffer& fb, int row);
+
 ivec2 parse_pixel(const std::string& text, const std::string& option);
 ShadingMode parse_shading(const std::string& text);
 CullMode parse_cull(const std::string& text);

@@ -21,7 +21,7 @@ void load_camera(const Camera& camera) {
 
 namespace {
 
-void load_light(GLenum id, const Light& l, const mat4& view) {
+void load_light(GLenum id, const Light& l, const mat4& view, bool spot_on_directional) {
   // GL transforms GL_POSITION and GL_SPOT_DIRECTION by the model-view matrix current at the
   // glLight call: the view matrix for a world-frame light, identity for one fixed to the eye.
   const mat4 at_call = l.frame == LightFrame::World ? view : mat4(1.0f);
@@ -33,7 +33,7 @@ void load_light(GLenum id, const Light& l, const mat4& view) {
   glLightfv(id, GL_POSITION, &l.position[0]);
   glLightfv(id, GL_SPOT_DIRECTION, &l.spot_direction[0]);
   glLightf(id, GL_SPOT_EXPONENT, l.spot_exponent);
-  glLightf(id, GL_SPOT_CUTOFF, l.directional() ? 180.0f : l.spot_cutoff);
+  glLightf(id, GL_SPOT_CUTOFF, l.directional() && !spot_on_directional ? 180.0f : l.spot_cutoff);
   glLightf(id, GL_CONSTANT_ATTENUATION, l.constant_attenuation);
   glLightf(id, GL_LINEAR_ATTENUATION, l.linear_attenuation);
   glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadratic_attenuation);
@@ -42,7 +42,7 @@ void load_light(GLenum id, const Light& l, const mat4& view) {
 }  // namespace
 
 void load_lights(const LightModel& model, std::span<const Light> lights, const mat4& view,
-                 int max_lights, const std::string& scene_path) {
+                 int max_lights, const std::string& scene_path, bool spot_on_directional) {
   if (int(lights.size()) > max_lights)
     throw InputError(
         scene_path, "/lights",
@@ -58,7 +58,7 @@ void load_lights(const LightModel& model, std::span<const Light> lights, const m
   glMatrixMode(GL_MODELVIEW);
   for (int i = 0; i < max_lights; ++i) glDisable(GLenum(GL_LIGHT0 + i));
   for (std::size_t i = 0; i < lights.size(); ++i)
-    load_light(GLenum(GL_LIGHT0 + i), lights[i], view);
+    load_light(GLenum(GL_LIGHT0 + i), lights[i], view, spot_on_directional);
   glLoadIdentity();
 }
 

@@ -22,11 +22,13 @@ void load_camera(const Camera& camera);
 // glLightModel (ambient, local viewer, two side) and glLight for every light: position and
 // spot direction given with the view matrix loaded (frame "world") or identity (frame
 // "eye"), exactly as DESIGN.md says a scene's light is meant. Directional lights get cutoff
-// 180: OpenGL applies the spot cone to them, the seed (and DESIGN.md) do not.
+// 180: OpenGL applies the spot cone to them, the seed (and DESIGN.md) do not; with
+// `spot_on_directional` they keep the scene's cutoff, so GL does what real OpenGL code would
+// (`rayster gl --spot-on-directional`, lecture 10).
 // Leaves GL_MODELVIEW current. Throws InputError naming `scene_path` when there are more
 // lights than GL has.
 void load_lights(const LightModel& model, std::span<const Light> lights, const mat4& view,
-                 int max_lights, const std::string& scene_path);
+                 int max_lights, const std::string& scene_path, bool spot_on_directional = false);
 
 // glMaterial for both faces (GL_FRONT_AND_BACK: the scene has one material per object).
 void load_material(const Material& m);

@@ -26,6 +26,7 @@ struct GlRenderer::State {
   Textures textures;
   std::optional<Program> phong, normals;
   std::size_t depth_differences = 0;
+  bool spot_on_directional = false;
 
   State(const Frame& f, ColorBuffer buffer) : frame(&f), context(f.width(), f.height(), buffer) {}
 
@@ -62,7 +63,7 @@ struct GlRenderer::State {
     glClearColor(bg.x, bg.y, bg.z, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     load_lights(frame->scene->light_model, frame->scene->lights, frame->camera.view(),
-                info.max_lights, frame->scene->path);
+                info.max_lights, frame->scene->path, spot_on_directional);
     if (phong_mode()) {
       phong->use();
       phong->set("light_count", int(frame->scene->lights.size()));
@@ -190,6 +191,10 @@ Framebuffer GlRenderer::render() {
     fb.normal[i] = vec3(normal[i]);
   }
   return fb;
+}
+
+void GlRenderer::set_spot_on_directional(bool on) {
+  s_->spot_on_directional = on;
 }
 
 std::size_t GlRenderer::pass_depth_differences() const {

@@ -44,6 +44,9 @@ class GlRenderer {
   GlRenderer& operator=(const GlRenderer&) = delete;
 
   const GlInfo& info() const;
+  // Give GL the scene's spot cone on directional lights too (fixed_function.h): GL's own
+  // lighting (gouraud, flat) then applies it, as real OpenGL does; the phong program does not.
+  void set_spot_on_directional(bool on);
   // One frame of the colour pass (clear, state, every object), finished (glFinish): what
   // the benchmark times.
   void draw();

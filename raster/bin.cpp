@@ -4,6 +4,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <numeric>
+#include <random>
+#include <string>
 
 #include "raster/assemble.h"
 #include "raster/viewport.h"
@@ -107,10 +110,45 @@ std::size_t FrameGeometry::sequence(BinEntry e) const {
   return first_triangle[e.object] + e.prim;
 }
 
+std::string to_string(const Order& order) {
+  switch (order.kind) {
+    case DrawOrder::Submission:
+      return "submission";
+    case DrawOrder::Reverse:
+      return "reverse";
+    case DrawOrder::Shuffle:
+      return "shuffle:" + std::to_string(order.seed);
+  }
+  return "?";
+}
+
+// lecture 05: the drawing order, one permutation of the submission order
+void order_bins(FrameGeometry& g, const Order& order) {
+  g.position.clear();
+  if (order.kind == DrawOrder::Submission) return;
+  const std::size_t n = g.triangle_count;
+  std::vector<std::uint32_t> drawn(n);  // drawn[k]: the submission index drawn k-th
+  std::iota(drawn.begin(), drawn.end(), 0u);
+  if (order.kind == DrawOrder::Reverse) std::reverse(drawn.begin(), drawn.end());
+  if (order.kind == DrawOrder::Shuffle) {
+    std::mt19937_64 random(order.seed);
+    std::shuffle(drawn.begin(), drawn.end(), random);
+  }
+  g.position.resize(n);
+  for (std::size_t k = 0; k < n; ++k) g.position[drawn[k]] = std::uint32_t(k);
+  Bins& bins = g.bins;
+  tbb::parallel_for(std::size_t(0), bins.tiles.size(), [&](std::size_t t) {
+    std::stable_sort(
+        bins.entries.begin() + bins.begin[t], bins.entries.begin() + bins.begin[t + 1],
+        [&](BinEntry a, BinEntry b) { return g.draw_position(a) < g.draw_position(b); });
+  });
+}
+
 void bin_frame(const Frame& frame, FrameGeometry& g, int side) {
   const int width = frame.width(), height = frame.height();
   const std::size_t objects = frame.objects.size();
   g.band = guard_band(frame.camera);
+  g.position.clear();  // submission order until order_bins
 
   // Stages 4-5 (and the outcode for stage 3) once per mesh vertex.
   g.window.resize(objects);

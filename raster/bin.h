@@ -60,6 +60,12 @@ struct FrameGeometry {
   WindowTriangle triangle(const Frame& frame, BinEntry entry) const;
   // Its submission index: first_triangle[object] + prim.
   std::size_t sequence(BinEntry entry) const;
+  // Its place in the drawing order (order_bins): the submission index unless reordered.
+  std::vector<std::uint32_t> position;  // per submitted triangle; empty: submission order
+  std::size_t draw_position(BinEntry entry) const {
+    const std::size_t s = sequence(entry);
+    return position.empty() ? s : position[s];
+  }
 
   // Scratch for the binning passes.
   struct TileRect {
@@ -84,6 +90,11 @@ double signed_area2(const std::array<WindowVertex, 3>& v);
 // Stages 2-7 for the whole frame (TBB, in the caller's arena), into `g`, with tiles of
 // side x side pixels (at most kBinTileSize; RasterOptions::bin_size).
 void bin_frame(const Frame& frame, FrameGeometry& g, int side = kBinTileSize);
+
+// --order: puts every bin in the drawing order `order` asks for (a permutation of the
+// submission order, the same in every bin; a clipped triangle's pieces stay together).
+// Submission order leaves the bins as bin_frame made them. The one place the order changes.
+void order_bins(FrameGeometry& g, const Order& order);
 
 // The bin tile containing pixel (x, y) of a width x height image.
 Tile tile_of(int x, int y, int width, int height);

@@ -2,6 +2,7 @@
 // --cull, --threads) that every stage reads from the Frame.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace rayster::raster {
@@ -20,6 +21,16 @@ enum class FillRule {
   Inclusive,
 };
 
+// The order the triangles reach the z-buffer (--order): the submission order (object by
+// object, primID by primID), its reverse, or a shuffle with a seed. With the depth test on, the
+// final image does not depend on it (the z-buffer's point) except where two fragments have the
+// very same window depth (GL_LESS keeps the first drawn); frames of --steps do.
+enum class DrawOrder { Submission, Reverse, Shuffle };
+struct Order {
+  DrawOrder kind = DrawOrder::Submission;
+  std::uint64_t seed = 1;  // Shuffle only
+};
+
 struct RasterOptions {
   bool depth_test = true;  // false: --no-depth-test, last writer wins
   FillRule fill_rule = FillRule::TopLeft;
@@ -29,8 +40,10 @@ struct RasterOptions {
   // The fast path's bin tiles: side x side pixels, a multiple of 8 up to 128 (kBinTileSize).
   // No pixel depends on it (tests/test_raster_reference.cpp); only the speed does.
   int bin_size = 128;
+  Order order;                  // --order
 };
 
-std::string to_string(FillRule rule);  // "top-left", "inclusive"
+std::string to_string(FillRule rule);       // "top-left", "inclusive"
+std::string to_string(const Order& order);  // "submission", "reverse", "shuffle:SEED"
 
 }  // namespace rayster::raster

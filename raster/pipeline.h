@@ -41,8 +41,10 @@
 // Where the seed's z-buffer pseudocode puts "color <- shader(A, i, j)" inside the loop over the
 // triangle's pixels, this rasterizer resolves visibility first and shades each pixel once,
 // afterwards, from its winning Hit (stages 10-11). For opaque surfaces the image is the same:
-// a fragment that loses the depth test is never seen, so shading it is wasted work. This is
-// what early-z and deferred-shading hardware does.
+// a fragment that loses the depth test is never seen, so shading it is wasted work. This is a
+// visibility buffer (deferred shading): only each pixel's final winner is shaded. It is not
+// early z, which tests depth before the fragment shader but still shades every fragment that
+// passes when it is drawn, later overwritten ones included.
 #pragma once
 
 #include "common/render_options.h"

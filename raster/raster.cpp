@@ -66,6 +66,7 @@ void Rasterizer::run(const Frame& frame, bool shade) {
                                                   : tbb::task_arena::automatic);
   arena.execute([&] {
     bin_frame(frame, geometry_, options_.bin_size);  // stages 2-7
+    order_bins(geometry_, options_.order);           // --order
     const Bins& bins = geometry_.bins;
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, bins.tiles.size(), 1),

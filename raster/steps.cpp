@@ -178,7 +178,10 @@ StepsResult write_steps(const Frame& frame, const RasterOptions& options,
   FrameGeometry g;
   tbb::task_arena arena(frame.options.threads > 0 ? frame.options.threads
                                                   : tbb::task_arena::automatic);
-  arena.execute([&] { bin_frame(frame, g); });  // stages 2-7, once
+  arena.execute([&] {
+    bin_frame(frame, g);  // stages 2-7, once
+    order_bins(g, options.order);
+  });
   const Bins& bins = g.bins;
   const std::size_t tiles = bins.tiles.size();
 
@@ -217,7 +220,7 @@ StepsResult write_steps(const Frame& frame, const RasterOptions& options,
       tbb::parallel_for(std::size_t(0), tiles, [&](std::size_t t) {
         const std::span<const BinEntry> bin = bins.bin(t);
         std::size_t k = cursor[t];
-        while (k < bin.size() && g.sequence(bin[k]) < end) ++k;
+        while (k < bin.size() && g.draw_position(bin[k]) < end) ++k;
         TileState& s = *state[t];
         draw_bin(frame, g, bin.subspan(cursor[t], k - cursor[t]), options, s);  // stages 6, 8, 9
         cursor[t] = k;
