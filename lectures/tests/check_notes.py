@@ -10,6 +10,17 @@
       the line for a line that is not a rayster command and for a command that does not exit 0
       (or, with a trailing comment `# exits N`, that does not exit N: e.g. a compare run on a
       deliberate mistake, which exits 1 because the renders disagree).
+      It also checks what the note says a command prints, in the same run, in note order:
+        <!-- expect: rayster ARGS => TEXT -->
+            some line of the command's output contains TEXT (see NUMBERS below);
+        <!-- transcript: rayster ARGS -->
+            on the line before a plain ``` block: every line of the block (a line "..." is
+            skipped) matches a line of the command's output, in order, as TEXT does.
+      NUMBERS: the words of TEXT must be in the output line as written (runs of spaces count as
+      one); each number of TEXT must equal the output's number at that place to the precision
+      the note prints it with (half a unit in its last digit) or to a relative 1e-5 (five
+      significant digits), whichever is coarser: a note may round, and a last-bits change of a
+      float (another summation order, a vectorized loop) is not an error in a note.
 
   check_notes.py markers NOTE.md ...
       Every link from a note to a source file (../common/x.cpp, ../raster/y.h, ...) must land
@@ -54,16 +65,125 @@ def sh_commands(note: Path):
         pending = ""
 
 
+NUMBER = r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?|[-+]?inf\b|nan\b"
+EXPECT = re.compile(r"<!--\s*expect:\s*(rayster .+?)\s*=>\s*(.+?)\s*-->")
+TRANSCRIPT = re.compile(r"<!--\s*transcript:\s*(rayster .+?)\s*-->")
+
+
+def number_tolerance(written: str) -> float:
+    """Half a unit in the last digit written, or a relative 1e-5, whichever is coarser."""
+    if written.lstrip("+-") in ("inf", "nan"):
+        return 0.0
+    mantissa, _, exponent = written.lower().partition("e")
+    decimals = len(mantissa.partition(".")[2])
+    half_unit = 0.5 * 10.0 ** (-decimals) * 10.0 ** int(exponent or 0)
+    return max(half_unit, 1e-5 * abs(float(written)))
+
+
+def text_pattern(text: str):
+    """A regex for TEXT: its words literal (spaces: one or more), its numbers captured."""
+    parts, numbers, last = [], [], 0
+    for m in re.finditer(NUMBER, text):
+        words = text[last:m.start()]
+        parts.append(r"\s+".join(re.escape(w) for w in re.split(r"\s+", words)) if words.strip() else
+                     (r"\s+" if words else ""))
+        parts.append(f"({NUMBER})")
+        numbers.append(m.group(0))
+        last = m.end()
+    tail = text[last:]
+    parts.append(r"\s+".join(re.escape(w) for w in re.split(r"\s+", tail)) if tail.strip() else "")
+    return re.compile("".join(parts)), numbers
+
+
+def line_matches(text: str, line: str) -> bool:
+    pattern, written = text_pattern(text.strip())
+    for m in pattern.finditer(line):
+        if all(float(got) == float(want) or abs(float(got) - float(want)) <= number_tolerance(want)
+               for got, want in zip(m.groups(), written)):
+            return True
+    return False
+
+
+def note_items(note: Path):
+    """Yields, in note order, ("sh", line, command), ("expect", line, command, text) and
+    ("transcript", line, command, [block lines])."""
+    lines = note.read_text().splitlines()
+    sh = {start: command for start, command in sh_commands(note)}
+    pending_transcript = None
+    in_code, block, block_start = False, [], 0
+    for number, line in enumerate(lines, 1):
+        if number in sh:
+            yield ("sh", number, sh[number])
+        stripped = line.strip()
+        if not in_code:
+            for m in EXPECT.finditer(line):
+                yield ("expect", number, m.group(1), m.group(2))
+            m = TRANSCRIPT.search(line)
+            if m:
+                pending_transcript = (number, m.group(1))
+                continue
+        if stripped.startswith("```"):
+            if not in_code:
+                in_code, block, block_start = True, [], number
+                if pending_transcript and stripped != "```":
+                    pending_transcript = None  # a transcript is a plain ``` block
+            else:
+                in_code = False
+                if pending_transcript:
+                    yield ("transcript", pending_transcript[0], pending_transcript[1], block)
+                pending_transcript = None
+            continue
+        if in_code:
+            block.append(line)
+        elif stripped and pending_transcript:
+            pending_transcript = None  # text between the marker and the block: not a transcript
+
+
+def run_rayster(rayster: Path, words, work: Path):
+    return subprocess.run([str(rayster), *words[1:]], cwd=work, capture_output=True, text=True,
+                          timeout=300)
+
+
+def check_output(kind: str, rel, line: int, command: str, expected, output: str, failures) -> None:
+    out_lines = output.splitlines()
+    if kind == "expect":
+        if not any(line_matches(expected, o) for o in out_lines):
+            failures.append(f"{rel}:{line}: `{command}` prints no line matching \"{expected}\"")
+        return
+    at = 0
+    for want in expected:
+        if not want.strip() or want.strip() == "...":
+            continue
+        found = next((i for i in range(at, len(out_lines)) if line_matches(want, out_lines[i])), None)
+        if found is None:
+            failures.append(f"{rel}:{line}: transcript of `{command}`: no output line (in order) "
+                            f"matches \"{want.strip()}\"")
+            return
+        at = found + 1
+
+
 def check_commands(note: Path, rayster: Path) -> int:
-    failures, count = [], 0
+    failures, count, checked = [], 0, 0
     rel = note.relative_to(REPO) if note.is_relative_to(REPO) else note
     with tempfile.TemporaryDirectory(prefix="rayster-note-") as tmp:
         work = Path(tmp)
         shutil.copytree(REPO / "scenes", work / "scenes")
         (work / "out").mkdir()
-        for line, command in sh_commands(note):
+        for item in note_items(note):
+            kind, line, command = item[0], item[1], item[2]
             words = shlex.split(command, comments=True)
             if not words:
+                continue
+            if kind != "sh":
+                checked += 1
+                done = run_rayster(rayster, words, work)
+                if done.returncode != 0:
+                    failures.append(f"{rel}:{line}: `{command}` exited {done.returncode}: "
+                                    f"{done.stderr.strip()}")
+                    continue
+                before = len(failures)
+                check_output(kind, rel, line, command, item[3], done.stdout, failures)
+                print(f"{'ok' if len(failures) == before else 'FAIL':7} {rel}:{line}: {kind} {command}")
                 continue
             if words[0] != "rayster":
                 failures.append(f"{rel}:{line}: not a rayster command (the convention: each line of a "
@@ -73,8 +193,7 @@ def check_commands(note: Path, rayster: Path) -> int:
             expect = EXPECT_EXIT.search(command)
             expected = int(expect.group(1)) if expect else 0
             try:
-                done = subprocess.run([str(rayster), *words[1:]], cwd=work, capture_output=True,
-                                      text=True, timeout=300)
+                done = run_rayster(rayster, words, work)
             except subprocess.TimeoutExpired:
                 failures.append(f"{rel}:{line}: `{command}` took more than 300 s")
                 continue
@@ -87,7 +206,7 @@ def check_commands(note: Path, rayster: Path) -> int:
         failures.append(f"{rel}: no ```sh commands found (every note shows at least one)")
     for f in failures:
         print("FAIL:", f, file=sys.stderr)
-    print(f"{count} commands of {rel} run, {len(failures)} failures")
+    print(f"{count} commands of {rel} run, {checked} printed outputs checked, {len(failures)} failures")
     return 1 if failures else 0
 
 
