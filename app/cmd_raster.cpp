@@ -123,8 +123,10 @@ void run_raster(RasterArgs& args) {
   if (!args.steps.empty()) {
     const raster::StepsResult r = raster::write_steps(frame, options, steps);
     if (!quiet) {
-      fmt::print("wrote {} step(s) to {}/ (color_NNNN.png, depth_NNNN.png, contact_sheet.png)\n",
-                 r.frames, args.steps);
+      fmt::print(
+          "wrote {} step(s) to {}/ (color_NNNN.png, mask_NNNN.png, depth_NNNN.png, "
+          "contact_sheet.png, steps.gif)\n",
+          r.frames, args.steps);
       if (!r.labels) fmt::print("note: no font found, the depth scale has no labels\n");
     }
   }

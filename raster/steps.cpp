@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -10,6 +11,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "common/error.h"
@@ -99,7 +102,7 @@ class Labeller {
 constexpr int kBarHeight = 48;  // the scale bar under the depth image
 
 struct DepthScale {
-  float lo = 0.0f, hi = 1.0f;  // the window depths mapped to bright and dark
+  double lo = 0.0, hi = 1.0;  // the eye depths mapped to bright (near) and dark (far)
 };
 
 // The colour map, sampled once: ImageBufAlgo::color_map over a ramp of kLutSize values.
@@ -121,7 +124,7 @@ std::vector<std::array<std::uint8_t, 3>> colormap_lut() {
 // The z-buffer through the colour map (bright = near), never-written pixels dark grey, and
 // under it the scale bar: the colour map from near (left) to far (right).
 OIIO::ImageBuf depth_image(const std::vector<float>& depth, int w, int h, const DepthScale& s,
-                           const std::vector<std::array<std::uint8_t, 3>>& lut) {
+                           const Camera& cam, const std::vector<std::array<std::uint8_t, 3>>& lut) {
   OIIO::ImageBuf image(OIIO::ImageSpec(w, h + kBarHeight, 3, OIIO::TypeDesc::UINT8));
   IBA::zero(image);
   auto* px = static_cast<std::uint8_t*>(image.localpixels());
@@ -133,10 +136,12 @@ OIIO::ImageBuf depth_image(const std::vector<float>& depth, int w, int h, const 
   auto lookup = [&](float t) {  // t in [0, 1]
     return lut[std::size_t(std::lround(std::clamp(t, 0.0f, 1.0f) * float(kLutSize - 1)))];
   };
-  const float range = std::max(s.hi - s.lo, 1e-12f);
+  const double range = std::max(s.hi - s.lo, 1e-12);
   const std::array<std::uint8_t, 3> cleared{31, 31, 31};
   for (std::size_t i = 0; i < depth.size(); ++i)
-    put(i, depth[i] >= kDepthClear ? cleared : lookup((s.hi - depth[i]) / range));
+    put(i, depth[i] >= kDepthClear
+               ? cleared
+               : lookup(float((s.hi - cam.eye_depth_from_window(depth[i])) / range)));
   const int bar_x0 = 4, bar_x1 = std::max(bar_x0 + 2, w - 4);
   for (int y = h + 4; y < h + 14; ++y)
     for (int x = bar_x0; x < bar_x1; ++x)
@@ -144,17 +149,76 @@ OIIO::ImageBuf depth_image(const std::vector<float>& depth, int w, int h, const 
   return image;
 }
 
-// The scale's labels: window depth and the eye depth it stands for.
-void label_scale(OIIO::ImageBuf& image, int h, const DepthScale& s, const Camera& cam,
-                 Labeller& labels) {
-  labels.draw(image, 4, h + 28,
-              fmt::format("bright: near, z {:.5f} (eye depth {:.4g})", s.lo,
-                          cam.eye_depth_from_window(s.lo)),
-              11);
-  labels.draw(image, 4, h + 42,
-              fmt::format("dark: far, z {:.5f} (eye depth {:.4g}); grey: FAR", s.hi,
-                          cam.eye_depth_from_window(s.hi)),
-              11);
+// The colour bar's labels in eye depth: five ticks from near (left) to far (right).
+void label_scale(OIIO::ImageBuf& image, int w, int h, const DepthScale& s, Labeller& labels) {
+  const int bar_x0 = 4, bar_x1 = std::max(bar_x0 + 2, w - 4);
+  for (int k = 0; k <= 4; ++k) {
+    const double d = s.lo + (s.hi - s.lo) * k / 4.0;
+    const int x = bar_x0 + (bar_x1 - bar_x0 - 1) * k / 4;
+    labels.draw(image, std::clamp(x - 10, 0, std::max(0, w - 36)), h + 27, fmt::format("{:.3g}", d),
+                11);
+  }
+  labels.draw(image, 4, h + 42, "eye depth (bright: near); grey: FAR", 11);
+}
+
+// The triangles drawn in this step (drawing positions [begin, end)), outlined on `image`.
+void outline_step(OIIO::ImageBuf& image, const Frame& frame, const FrameGeometry& g,
+                  std::size_t begin, std::size_t end) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> seen;  // a triangle is in several bins
+  const float yellow[3] = {1.0f, 0.85f, 0.1f};
+  for (const BinEntry& e : g.bins.entries) {
+    const std::size_t at = g.draw_position(e);
+    if (at < begin || at >= end || !seen.insert({e.object, e.prim}).second) continue;
+    const WindowTriangle t = g.triangle(frame, e);
+    for (int k = 0; k < 3; ++k) {
+      const vec3& a = t.v[std::size_t(k)].p_window;
+      const vec3& b = t.v[std::size_t((k + 1) % 3)].p_window;
+      IBA::render_line(image, int(std::floor(a.x)), int(std::floor(a.y)), int(std::floor(b.x)),
+                       int(std::floor(b.y)), yellow);
+    }
+  }
+}
+
+// The step's fragments: green where one passed the depth test, red where all failed, the
+// colour frame dimmed elsewhere.
+OIIO::ImageBuf mask_image(const OIIO::ImageBuf& color, const std::vector<std::uint8_t>& step) {
+  OIIO::ImageBuf mask = color.copy(OIIO::TypeDesc::UINT8);
+  auto* px = static_cast<std::uint8_t*>(mask.localpixels());
+  for (std::size_t i = 0; i < step.size(); ++i) {
+    std::uint8_t* c = px + 3 * i;
+    if (step[i] == 1) {
+      c[0] = 40, c[1] = 220, c[2] = 60;
+    } else if (step[i] == 2) {
+      c[0] = 230, c[1] = 40, c[2] = 40;
+    } else {
+      for (int k = 0; k < 3; ++k) c[k] = std::uint8_t(c[k] / 3);
+    }
+  }
+  return mask;
+}
+
+// One animated GIF through OpenImageIO's GIF writer (multi-image), written atomically.
+void write_animation(const std::vector<OIIO::ImageBuf>& frames, const std::string& path) {
+  if (frames.empty()) return;
+  write_atomically(path, [&](const std::string& tmp) {
+    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tmp);
+    if (!out || !out->supports("multiimage"))
+      throw std::runtime_error("OpenImageIO cannot write an animated GIF here");
+    std::vector<OIIO::ImageSpec> specs(frames.size(), frames.front().spec());
+    for (OIIO::ImageSpec& spec : specs) {
+      const int fps[2] = {kAnimationFps, 1};
+      spec.attribute("FramesPerSecond", OIIO::TypeRational, fps);
+      spec.attribute("gif:LoopCount", 0);  // loop for ever
+    }
+    if (!out->open(tmp, int(specs.size()), specs.data())) throw std::runtime_error(out->geterror());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (i > 0 && !out->open(tmp, specs[i], OIIO::ImageOutput::AppendSubimage))
+        throw std::runtime_error(out->geterror());
+      if (!out->write_image(OIIO::TypeDesc::UINT8, frames[i].localpixels()))
+        throw std::runtime_error(out->geterror());
+    }
+    if (!out->close()) throw std::runtime_error(out->geterror());
+  });
 }
 
 OIIO::ImageBuf thumbnail(const OIIO::ImageBuf& src, int tw, int th, OIIO::ROI from = {}) {
@@ -185,27 +249,36 @@ StepsResult write_steps(const Frame& frame, const RasterOptions& options,
   const Bins& bins = g.bins;
   const std::size_t tiles = bins.tiles.size();
 
-  // The depth scale: the window depths any fragment can have (the binned triangles' corners).
-  DepthScale scale{1.0f, 0.0f};
-  for (const BinEntry& entry : bins.entries)
-    for (const WindowVertex& v : g.triangle(frame, entry).v) {
-      const float z = std::clamp(v.p_window.z, 0.0f, 1.0f);
-      scale.lo = std::min(scale.lo, z);
-      scale.hi = std::max(scale.hi, z);
-    }
-  if (scale.lo >= scale.hi)
-    scale = {std::max(0.0f, scale.lo - 1e-3f), std::min(1.0f, scale.hi + 1e-3f)};
+  // The depth scale: the eye depths visible in the final image (a render first), so that the
+  // colours spread over what is seen; window depth would crowd it all towards 1.
+  DepthScale scale{1e30, 0.0};
+  {
+    Rasterizer full(options);
+    const HitBuffer& final_hits = full.rasterize(frame);
+    for (std::size_t i = 0; i < final_hits.size(); ++i)
+      if (final_hits.object[i] >= 0) {
+        scale.lo = std::min(scale.lo, double(final_hits.depth[i]));
+        scale.hi = std::max(scale.hi, double(final_hits.depth[i]));
+      }
+  }
+  if (scale.lo >= scale.hi) scale = {frame.camera.near(), frame.camera.far()};
 
   std::vector<std::unique_ptr<TileState>> state(tiles);
   for (std::size_t t = 0; t < tiles; ++t) {
     state[t] = std::make_unique<TileState>();
-    state[t]->clear(bins.tiles[t]);  // Z-buffer <- FAR everywhere
+    state[t]->clear(bins.tiles[t], true);  // Z-buffer <- FAR everywhere, no fragments yet
   }
+  RasterOptions draw_options = options;
+  draw_options.count_coverage = true;  // fragments per pixel: which pixels this step covered
   std::vector<std::size_t> cursor(tiles, 0);
   HitBuffer hits(w, h);
   std::vector<float> depth(std::size_t(w) * h, kDepthClear);
+  // Per pixel, this step's fragments: 0 none, 1 one passed the depth test, 2 all failed.
+  std::vector<std::uint8_t> step(std::size_t(w) * h, 0);
+  std::vector<OIIO::ImageBuf> animation;
 
   const std::size_t frames = step_frame_count(g.triangle_count, steps.every);
+  const std::size_t animation_every = (frames + kMaxAnimationFrames - 1) / kMaxAnimationFrames;
   const std::size_t sheet = std::min(frames, kContactSheetFrames);
   std::vector<std::size_t> pick;  // frames on the contact sheet (1-based), evenly spaced
   for (std::size_t i = 1; i <= sheet; ++i) pick.push_back((i * frames + sheet - 1) / sheet);
@@ -222,23 +295,42 @@ StepsResult write_steps(const Frame& frame, const RasterOptions& options,
         std::size_t k = cursor[t];
         while (k < bin.size() && g.draw_position(bin[k]) < end) ++k;
         TileState& s = *state[t];
-        draw_bin(frame, g, bin.subspan(cursor[t], k - cursor[t]), options, s);  // stages 6, 8, 9
+        const Tile& tile = s.tile;
+        std::vector<std::uint16_t> covered_before(s.coverage, s.coverage + TileState::kPixels);
+        draw_bin(frame, g, bin.subspan(cursor[t], k - cursor[t]), draw_options, s);  // 6, 8, 9
         cursor[t] = k;
         resolve_tile(s, frame.options.interp, hits);  // stage 10
-        const Tile& tile = s.tile;
         for (int y = tile.y0; y < tile.y1; ++y)
-          std::copy_n(s.depth + (y - tile.y0) * TileState::kSide, tile.width(),
-                      depth.begin() + std::ptrdiff_t(std::size_t(y) * w + tile.x0));
+          for (int x = tile.x0; x < tile.x1; ++x) {
+            const int l = s.local_index(x, y);
+            const std::size_t i = std::size_t(y) * w + x;
+            // Passed: the stored depth went down (z < stored), or no test at all.
+            const bool covered = s.coverage[l] != covered_before[std::size_t(l)];
+            const bool passed = !options.depth_test || s.depth[l] < depth[i];
+            step[i] = !covered ? 0 : passed ? 1 : 2;
+            depth[i] = s.depth[l];
+          }
       });
     });
     const Framebuffer fb = shade_image(frame, hits);  // stage 11, the shared fragment stage
     const std::string number = fmt::format("{:04d}", f);
-    write_png(fb, (fs::path(steps.dir) / ("color_" + number + ".png")).string());
-    OIIO::ImageBuf depth_rgb = depth_image(depth, w, h, scale, lut);
+    const std::size_t begin = (f - 1) * std::size_t(steps.every);
+    OIIO::ImageBuf color = color_image(fb);
+    const OIIO::ImageBuf mask = mask_image(color, step);
+    outline_step(color, frame, g, begin, end);
+    write_image(color, (fs::path(steps.dir) / ("color_" + number + ".png")).string());
+    write_image(mask, (fs::path(steps.dir) / ("mask_" + number + ".png")).string());
+    if ((f - 1) % animation_every == 0 || f == frames) {
+      OIIO::ImageBuf pair(OIIO::ImageSpec(2 * w, h, 3, OIIO::TypeDesc::UINT8));
+      IBA::paste(pair, 0, 0, 0, 0, color);
+      IBA::paste(pair, w, 0, 0, 0, mask);
+      animation.push_back(std::move(pair));
+    }
+    OIIO::ImageBuf depth_rgb = depth_image(depth, w, h, scale, frame.camera, lut);
     if (std::find(pick.begin(), pick.end(), f) != pick.end())
-      thumbs.emplace_back(thumbnail(color_image(fb), tw, th),
+      thumbs.emplace_back(thumbnail(color, tw, th),
                           thumbnail(depth_rgb, tw, th, OIIO::ROI(0, w, 0, h, 0, 1, 0, 3)));
-    label_scale(depth_rgb, h, scale, frame.camera, labels);
+    label_scale(depth_rgb, w, h, scale, labels);
     write_image(depth_rgb, (fs::path(steps.dir) / ("depth_" + number + ".png")).string());
   }
 
@@ -261,6 +353,7 @@ StepsResult write_steps(const Frame& frame, const RasterOptions& options,
     sheet_image.set_write_format(OIIO::TypeDesc::UINT8);
     write_image(sheet_image, (fs::path(steps.dir) / "contact_sheet.png").string());
   }
+  write_animation(animation, (fs::path(steps.dir) / "steps.gif").string());
   return {frames, labels.ok()};
 }
 

@@ -3,16 +3,24 @@
 // submission order, as numbered PNGs, plus a contact sheet.
 //
 //   DIR/color_0001.png   the image so far (the shared fragment stage, shade_image, run on
-//                        the visibility buffer as it stands)
-//   DIR/depth_0001.png   the z-buffer: window depth through a colour map (viridis; bright is
-//                        near), pixels still at the clear value 1 (FAR) in dark grey, with a
-//                        scale bar labelled in window depth and eye depth. With
+//                        the visibility buffer as it stands), the step's triangles outlined
+//   DIR/mask_0001.png    the step's fragments: green where one passed the depth test, red
+//                        where all failed, the image dimmed elsewhere
+//   DIR/depth_0001.png   the z-buffer: each pixel's window depth as eye depth through a colour
+//                        map (viridis; bright is near), spread over the eye depths visible in
+//                        the final image (the same scale in every frame), pixels still at the
+//                        clear value 1 (FAR) in dark grey, with a colour bar labelled in eye
+//                        depth. With
 //                        --no-depth-test the z-buffer is never written (as in OpenGL, where
 //                        disabling GL_DEPTH_TEST also stops depth writes), so it stays clear.
 //   DIR/contact_sheet.png   up to 48 of the steps, evenly spaced, the last one included
+//   DIR/steps.gif        the sequence animated (colour and mask side by side; OpenImageIO's
+//                        GIF writer does multi-image files), at most kMaxAnimationFrames frames
+//                        (every k-th step beyond that, the last one included)
 //
-// Frame k shows the buffers after triangles 0 .. min(k N, T) - 1 (T: all triangles of the
-// scene, culled and off-screen ones included, so frame numbers map to triangle numbers).
+// Frame k shows the buffers after triangles 0 .. min(k N, T) - 1 in the drawing order
+// (--order; T: all triangles of the scene, culled and off-screen ones included, so frame
+// numbers map to triangle numbers).
 #pragma once
 
 #include <cstddef>
@@ -26,6 +34,8 @@ namespace rayster::raster {
 // At most this many frames (files pile up fast); raise --every for bigger scenes.
 inline constexpr std::size_t kMaxStepFrames = 2000;
 inline constexpr std::size_t kContactSheetFrames = 48;
+inline constexpr std::size_t kMaxAnimationFrames = 200;
+inline constexpr int kAnimationFps = 4;
 
 struct StepsOptions {
   std::string dir;  // created if missing (its parent must exist)

@@ -2,6 +2,11 @@
 // triangles are drawn in, checked on every scene of scenes/ (image and every AOV, bit for
 // bit), except where two triangles have exactly the same depth at a pixel; and --profile ROW,
 // the CSV of one scanline, checked against the AOVs the same render writes.
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
+#include <fmt/core.h>
+
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -173,4 +178,44 @@ TEST_CASE("rayster raster --order and --profile on the command line", "[raster][
     CHECK(r.exit_code == 2);
     CHECK(line_count(r.err) == 1);
   }
+}
+
+TEST_CASE("--steps masks show the step's passed and failed fragments; steps.gif animates all",
+          "[raster][order]") {
+  using namespace rayster::testing;
+  TempDir dir;
+  const std::string scene = std::string(RAYSTER_SOURCE_DIR) + "/scenes/warp_row.json";
+  const Run r = run_rayster(dir, "raster \"" + scene + "\" -o w.png --steps st -q");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  // Pixels of the mask in the pass (green) and fail (red) colours.
+  auto count = [&](int frame) {
+    OIIO::ImageBuf mask((dir.path / "st" / fmt::format("mask_{:04d}.png", frame)).string());
+    std::array<int, 2> n{0, 0};
+    for (int y = 0; y < mask.spec().height; ++y)
+      for (int x = 0; x < mask.spec().width; ++x) {
+        float c[3];
+        mask.getpixel(x, y, c, 3);
+        n[0] += c[1] > 0.8f && c[0] < 0.3f;   // green: passed
+        n[1] += c[0] > 0.85f && c[1] < 0.3f;  // red: failed
+      }
+    return n;
+  };
+  // Frame 2: the floor's second triangle, over nothing: every fragment passes.
+  const auto floor = count(2);
+  CHECK(floor[0] > 1000);
+  CHECK(floor[1] == 0);
+  // Frame 14: the near box's back side, behind its front: every fragment fails.
+  const auto back = count(14);
+  CHECK(back[0] == 0);
+  CHECK(back[1] > 500);
+  // Frame 10: the box's bottom in the floor's plane: mostly fails, z-fighting passes some.
+  const auto bottom = count(10);
+  CHECK(bottom[0] > 0);
+  CHECK(bottom[1] > bottom[0]);
+  auto gif = OIIO::ImageInput::open((dir.path / "st" / "steps.gif").string());
+  REQUIRE(gif);
+  int subimages = 0;
+  while (gif->seek_subimage(subimages, 0)) ++subimages;
+  CHECK(subimages == 38);
 }
