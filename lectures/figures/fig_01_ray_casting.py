@@ -57,29 +57,35 @@ def main(ctx):
         for tri in obj["triangles"]:  # the whole object, seen from the side, pale
             pts = [(-eye[i][2], eye[i][1]) for i in tri]
             ax.fill(*zip(*pts), color=color, alpha=0.06, lw=0)
-        for (a, b) in slice_segments(eye, obj["triangles"], k):  # what the column's rays can hit
+        segments = list(slice_segments(eye, obj["triangles"], k))  # what the column's rays can hit
+        for (a, b) in segments:
             ax.plot([a[0], b[0]], [a[1], b[1]], color=color, lw=2.2, solid_capstyle="round")
-        ax.plot([], [], color=color, lw=2.2, label=obj["name"])
+        if segments:  # the legend lists only what is drawn
+            ax.plot([], [], color=color, lw=2.2, label=f"{obj['name']} (its cut by the rays' plane)")
     far, near = cam["far"], cam["near"]
     dmax = 12.5
     ax.plot([0, dmax], [0, dmax * tan_half], "k--", lw=0.8)
     ax.plot([0, dmax], [0, -dmax * tan_half], "k--", lw=0.8, label="view frustum (fovy)")
     ax.axvline(near, color="0.3", lw=1.5)
     ax.text(near + 0.1, -2.45, f"image plane = near plane (d = {near:g})", fontsize=9, va="bottom")
+    misses = 0
     for row in ROWS:
         ndc_y = 1 - 2 * (row + 0.5) / h
         d = depth[row, COLUMN]
         hit = np.isfinite(d)
+        misses += not hit
         d_end = d if hit else dmax
         color = colors[int(ids[row, COLUMN])] if hit else "0.6"
         ax.plot([0, d_end], [0, ndc_y * tan_half * d_end], color=color, lw=0.9, ls="-" if hit else ":")
         ax.plot([near], [ndc_y * tan_half * near], "k.", ms=4)
         if hit:
             ax.plot([d], [ndc_y * tan_half * d], "o", color=color, ms=5, mec="k", mew=0.6)
+    ax.fill([], [], color="0.5", alpha=0.15, lw=0, label="pale: every object seen from the side")
     ax.plot([0], [0], "k^", ms=9, label="eye (COP), C")
     ax.plot([], [], "k.", label="pixel centres P_ij")
     ax.plot([], [], "o", color="w", mec="k", label="nearest hit")
-    ax.plot([], [], ":", color="0.6", label="ray that hits nothing")
+    if misses:
+        ax.plot([], [], ":", color="0.6", label="ray that hits nothing")
     ax.set_xlim(-0.3, dmax)
     ax.set_ylim(-2.6, 2.6)
     ax.set_aspect("equal")

@@ -9,9 +9,10 @@ from figlib import plt
 SCENE = figlib.SCENES / "warp_row.json"
 # Frames (= triangles drawn so far) shown: the floor, the near box's faces one by one, the
 # middle box (drawn behind the near box: the depth test rejects what is hidden), the far box.
-FRAMES = [2, 6, 10, 14, 26, 38]
-LABELS = {2: "floor (2 triangles)", 6: "near_box: +x, -x faces", 10: "+ top, bottom faces",
-          14: "+ front, back: box done", 26: "+ middle_box (12)", 38: "+ far_box: all 38"}
+FRAMES = [2, 4, 10, 14, 26, 38]
+LABELS = {2: "floor (2 triangles)", 4: "near_box's right side:\na back face, passes",
+          10: "its bottom, in the floor's\nplane: z-fighting", 14: "its back side:\nfails everywhere",
+          26: "+ middle_box (12)", 38: "+ far_box, partly\nbehind middle_box"}
 
 
 def main(ctx):
@@ -20,21 +21,23 @@ def main(ctx):
     frames = sorted(steps.glob("color_*.png"))
     if len(frames) != FRAMES[-1]:
         raise RuntimeError(f"expected {FRAMES[-1]} step frames (one per triangle), got {len(frames)}")
-    fig, axes = plt.subplots(2, len(FRAMES), figsize=(2.1 * len(FRAMES), 3.9))
+    fig, axes = plt.subplots(3, len(FRAMES), figsize=(2.1 * len(FRAMES), 5.6))
     for col, k in enumerate(FRAMES):
         color = figlib.read_rgb(steps / f"color_{k:04d}.png")
         # The depth frame has the image on top and a scale bar under it: keep the image part
         # (the strip is too small for the bar's labels; the note explains the colours).
         depth = figlib.read_rgb(steps / f"depth_{k:04d}.png")[: color.shape[0]]
-        for row, img in enumerate((color, depth)):
+        mask = figlib.read_rgb(steps / f"mask_{k:04d}.png")
+        for row, img in enumerate((color, mask, depth)):
             ax = axes[row, col]
             ax.imshow(img, interpolation="antialiased")
             ax.set_xticks([])
             ax.set_yticks([])
             ax.grid(False)
-        axes[0, col].set_title(f"after triangle {k}\n{LABELS[k]}", fontsize=9)
-    axes[0, 0].set_ylabel("framebuffer", fontsize=10)
-    axes[1, 0].set_ylabel("z-buffer\n(bright = near)", fontsize=10)
+        axes[0, col].set_title(f"frame {k}: {LABELS[k]}", fontsize=8)
+    axes[0, 0].set_ylabel("framebuffer\n(yellow: just drawn)", fontsize=9)
+    axes[1, 0].set_ylabel("its fragments\n(green pass, red fail)", fontsize=9)
+    axes[2, 0].set_ylabel("z-buffer, eye depth\n(bright = near)", fontsize=9)
     fig.suptitle("rayster raster scenes/warp_row.json --steps out/steps --every 1", fontsize=11)
     fig.tight_layout()
     ctx.save(fig, "05/zbuffer_strip.png")

@@ -9,6 +9,7 @@ import figlib
 from figlib import plt
 
 DIVISIONS = (1, 3, 4, 12)
+MIRROR_PIXEL = (159, 156)  # the pixel whose ray hits the floor at the mirror point
 
 
 def specular_miss(ctx) -> None:
@@ -21,11 +22,21 @@ def specular_miss(ctx) -> None:
         for row, mode in enumerate(("gouraud", "phong")):
             aov = figlib.render_aov(ctx, scene, f"miss_{mode}_{divisions}", "--shading", mode)
             image = figlib.overlay(figlib.rgb(aov), figlib.triangle_edges(aov), alpha=0.35)
+            if row == 1 and divisions == 1:
+                # The note's claim: Phong's saturated spot is centred on pixel (159, 156), the
+                # pixel over the mirror point (z 0.86); the note's test checks its hit point.
+                lum = figlib.rgb(aov).sum(axis=2)
+                ys, xs = np.nonzero(lum >= lum.max() - 1e-6)
+                centre = (float(xs.mean()), float(ys.mean()))
+                if abs(centre[0] - MIRROR_PIXEL[0]) > 2 or abs(centre[1] - MIRROR_PIXEL[1]) > 2:
+                    raise RuntimeError(f"Phong's highlight is centred at {centre}, the note says "
+                                       f"{MIRROR_PIXEL}")
             triangles = 2 * divisions * divisions
             figlib.show_image(axes[row, col], image, f"{mode}, divisions {divisions}\n({triangles} triangles)",
                               fontsize=11)
+            axes[row, col].plot(*MIRROR_PIXEL, "+", color="white", ms=10, mew=1.5)
     fig.suptitle("A highlight between the vertices: Gouraud (top) misses it, Phong (bottom) does not\n"
-                 "scenes/specular_miss.json; thin lines: the triangles' edges", fontsize=12)
+                 "scenes/specular_miss.json; thin lines: the triangles' edges; +: the mirror point (0, 0, 0.86)", fontsize=12)
     fig.tight_layout()
     ctx.save(fig, "07/specular_miss.png")
 
@@ -35,6 +46,8 @@ def mach_bands(ctx) -> None:
     gouraud = figlib.render_aov(ctx, scene, "mach_gouraud", "--shading", "gouraud")
     phong = figlib.render_aov(ctx, scene, "mach_phong", "--shading", "phong")
     flat = figlib.render_aov(ctx, scene, "mach_flat", "--shading", "flat")
+    affine = figlib.render_aov(ctx, scene, "mach_affine", "--shading", "gouraud", "--interp", "affine",
+                               renderer="raster")
     height, width = gouraud["R"].shape
     row = height // 2
     on = gouraud["objectID"][row] >= 0
@@ -54,7 +67,7 @@ def mach_bands(ctx) -> None:
     ax_i = fig.add_subplot(grid[0, 1])
     ax_d = fig.add_subplot(grid[1, 1], sharex=ax_i)
     styles = (("flat", flat, "tab:gray", ":"), ("Gouraud", gouraud, "tab:red", "-"),
-              ("Phong", phong, "tab:blue", "--"))
+              ("Gouraud, --interp affine", affine, "tab:orange", "--"), ("Phong", phong, "tab:blue", "--"))
     for label, aov, color, style in styles:
         intensity = aov["R"][row][on]  # a grey material under a white light: R = G = B
         ax_i.plot(xs + 0.5, intensity, style, color=color, label=label, lw=1.6)
@@ -68,7 +81,8 @@ def mach_bands(ctx) -> None:
     ax_i.legend(loc="upper right")
     ax_d.set_ylabel("dI/dx (per pixel)")
     ax_d.set_xlabel("x (pixel column)")
-    ax_d.set_title("its derivative: Gouraud's is constant on a facet and jumps at its edges")
+    ax_d.set_title("its derivative: jumps at the edges; Gouraud's drifts on a facet (perspective-"
+                   "correct blend),\nconstant with --interp affine; Phong's jumps too", fontsize=10)
     ax_d.legend(loc="upper right")
     plt.setp(ax_i.get_xticklabels(), visible=False)
     fig.suptitle("Mach banding: scenes/mach_bands.json, an 8-sided matte cylinder", fontsize=12)

@@ -28,11 +28,22 @@ def seed_terms(ctx) -> None:
               ("light0_diffuse", "light 0 diffuse k_d I_Ld,0 (N.L)"),
               ("light0_specular", "light 0 specular k_s I_Ls,0 (N.H)^50"))
     fig, axes = plt.subplots(2, 3, figsize=(11, 7.0))
-    for ax, (key, label) in zip(axes.flat, panels):
-        shown, factor = brighten(t[key])
+    # One gain for the three constant terms, another for the two that follow the light, so
+    # that panels of a group compare: light 0's ambient is visibly half the global one.
+    groups = ((0, 1, 2), (3, 4))
+    gains = {}
+    for group in groups:
+        _, factor = brighten(np.maximum.reduce([t[panels[i][0]] for i in group]))
+        gains.update({i: factor for i in group})
+    for i, (ax, (key, label)) in enumerate(zip(axes.flat, panels)):
         peak = t[key].max(axis=(0, 1))
-        figlib.show_image(ax, shown, f"{label}\nmax ({peak[0]:.3g}, {peak[1]:.3g}, {peak[2]:.3g}), "
-                                     f"shown x{factor:.1f}", fontsize=10)
+        same = "emission and both ambients" if i < 3 else "diffuse and specular"
+        figlib.show_image(ax, np.clip(t[key] * gains[i], 0, 1),
+                          f"{label}\nmax ({peak[0]:.3g}, {peak[1]:.3g}, {peak[2]:.3g}), shown "
+                          f"x{gains[i]:.1f}\n(one gain for {same})", fontsize=10)
+    ratio = t["light0_ambient"][t["mask"]].max() / t["global_ambient"][t["mask"]].max()
+    if abs(ratio - 0.5) > 1e-3:
+        raise RuntimeError(f"light 0's ambient is {ratio} of the global one, the note says half")
     total = sum(t[key] for key, _ in panels)
     err = float(np.abs(np.clip(total, 0, 1) - t["color"]).max())
     if err > 1e-5:
@@ -127,12 +138,13 @@ def spot_sweeps(ctx) -> None:
     exponents = (0, 2, 10, 50)
 
     def edit_exponent(light, exponent):
-        light["spot_cutoff"], light["spot_exponent"] = 60, exponent
+        light["spot_cutoff"], light["spot_exponent"] = 40, exponent
         light["linear_attenuation"], light["quadratic_attenuation"] = 0.5, 0
 
-    sweep(ctx, "spot_exponent_sweep", exponents, [f"spot_exponent {e}, cutoff 60" for e in exponents],
+    # Cutoff 40: the cone's edge lies on the visible floor (at 60 it is outside the image).
+    sweep(ctx, "spot_exponent_sweep", exponents, [f"spot_exponent {e}, cutoff 40" for e in exponents],
           edit_exponent,
-          lambda ax: plot_spot_factor(ax, [(60, e, f"exponent {e}") for e in exponents], "cutoff 60"))
+          lambda ax: plot_spot_factor(ax, [(40, e, f"exponent {e}") for e in exponents], "cutoff 40"))
 
 
 def light_kinds(ctx) -> None:
@@ -169,7 +181,89 @@ def light_frames(ctx) -> None:
     ctx.save(fig, "10/light_frames.png")
 
 
+def local_viewer(ctx) -> None:
+    """GL_LIGHT_MODEL_LOCAL_VIEWER: scenes/specular_miss.json (true) against a copy with false."""
+    base = figlib.SCENES / "specular_miss.json"
+    images = []
+    for flag in (True, False):
+        def edit(scene, f=flag):
+            scene["light_model"]["local_viewer"] = f
+        scene = figlib.edited_scene(ctx, base, f"local_viewer_{flag}", edit)
+        images.append(figlib.rgb(figlib.render_aov(ctx, scene, f"local_viewer_{flag}")))
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
+    figlib.show_image(axes[0], images[0], "local_viewer true: V = normalize(-v_e)\n(the seed's V; "
+                      "scenes/specular_miss.json)", fontsize=10)
+    figlib.show_image(axes[1], images[1], "local_viewer false (GL's default): V = (0, 0, 1)\n"
+                      "the same V at every point", fontsize=10)
+    diff = np.abs(images[0] - images[1]).max(axis=2)
+    figlib.show_heat(fig, axes[2], diff, "|difference|", "max over R, G, B")
+    fig.suptitle("GL_LIGHT_MODEL_LOCAL_VIEWER on a shiny floor: where the highlight is", fontsize=12)
+    fig.tight_layout()
+    ctx.save(fig, "10/local_viewer.png")
+
+
+def two_side(ctx) -> None:
+    """GL_LIGHT_MODEL_TWO_SIDE: an open cylinder (mach_bands.json without caps, seen from
+    above), its inside being back faces, with two_side false and true."""
+    base = figlib.SCENES / "mach_bands.json"
+    images = []
+    for flag in (False, True):
+        def edit(scene, f=flag):
+            scene["light_model"]["two_side"] = f
+            scene["camera"]["eye"] = [0, 3.2, 3.2]
+            scene["lights"][0]["position"] = [-1, 1.5, 0.8, 0]
+            scene["objects"][0]["shape"].update({"caps": False, "slices": 32})
+        scene = figlib.edited_scene(ctx, base, f"two_side_{flag}", edit)
+        images.append(figlib.rgb(figlib.render_aov(ctx, scene, f"two_side_{flag}")))
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    figlib.show_image(axes[0], images[0], "two_side false (GL's default): the inside (back\n"
+                      "faces) lit with the outside's normal", fontsize=10)
+    figlib.show_image(axes[1], images[1], "two_side true: back faces lit with -N\n"
+                      "(Rayster: the same material on both sides)", fontsize=10)
+    fig.suptitle("GL_LIGHT_MODEL_TWO_SIDE: an open cylinder from above, light from the upper left",
+                 fontsize=12)
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
+    ctx.save(fig, "10/two_side.png")
+
+
+def gl_spot_directional(ctx) -> None:
+    """The seed's block through real OpenGL: `rayster gl --spot-on-directional` applies the
+    45-degree cone to the directional light 0, as OpenGL does; the toolkit ignores it."""
+    scene = figlib.SCENES / "seed_block.json"
+    raster = figlib.render_aov(ctx, scene, "gl_spot_raster", "--shading", "gouraud", renderer="raster")
+    gl = figlib.render_aov(ctx, scene, "gl_spot_gl", "--shading", "gouraud", renderer="gl")
+    spot = figlib.render_aov(ctx, scene, "gl_spot_spot", "--shading", "gouraud",
+                             "--spot-on-directional", renderer="gl")
+    mask = raster["objectID"] >= 0
+    base = np.array([0.1 + 0.02, 0.15 + 0.03, 0.05 + 0.02])  # emission + global ambient (the seed's)
+    light0 = figlib.rgb(raster) - base
+    ratio = np.where(mask & (light0[..., 0] > 0.05),
+                     (figlib.rgb(spot)[..., 0] - base[0]) / np.maximum(light0[..., 0], 1e-6), np.nan)
+    expected = (2 / np.sqrt(6)) ** 2
+    measured = float(np.nanmedian(ratio))
+    if abs(measured - expected) > 0.005:
+        raise RuntimeError(f"GL's spot factor on light 0 is {measured}, the note says {expected:.3f}")
+    if float(np.abs(figlib.rgb(gl) - figlib.rgb(raster))[mask].max()) > 4 / 255:
+        raise RuntimeError("rayster gl without --spot-on-directional disagrees with the rasterizer")
+    fig, axes = plt.subplots(1, 4, figsize=(15, 3.6))
+    figlib.show_image(axes[0], figlib.rgb(raster), "rayster raster --shading gouraud\n"
+                      "(the seed: spot ignored)", fontsize=10)
+    figlib.show_image(axes[1], figlib.rgb(gl), "rayster gl --shading gouraud\n(cutoff 180 given to GL)",
+                      fontsize=10)
+    figlib.show_image(axes[2], figlib.rgb(spot), "rayster gl --shading gouraud\n--spot-on-directional "
+                      "(real OpenGL)", fontsize=10)
+    figlib.show_heat(fig, axes[3], ratio, f"light 0's share, GL / seed\nmedian {measured:.4f} = "
+                     f"(2/sqrt 6)^2", "ratio (R)", vmax=1.0)
+    fig.suptitle("scenes/seed_block.json: real OpenGL applies the 45-degree spot cone to the "
+                 "directional light 0", fontsize=12)
+    fig.tight_layout()
+    ctx.save(fig, "10/gl_spot_directional.png")
+
+
 def main(ctx) -> None:
+    local_viewer(ctx)
+    two_side(ctx)
+    gl_spot_directional(ctx)
     seed_terms(ctx)
     attenuation_sweep(ctx)
     spot_sweeps(ctx)
