@@ -315,14 +315,16 @@ StepsResult write_steps(const Frame& frame, const RasterOptions& options,
     const Framebuffer fb = shade_image(frame, hits);  // stage 11, the shared fragment stage
     const std::string number = fmt::format("{:04d}", f);
     const std::size_t begin = (f - 1) * std::size_t(steps.every);
-    OIIO::ImageBuf color = color_image(fb);
-    const OIIO::ImageBuf mask = mask_image(color, step);
-    outline_step(color, frame, g, begin, end);
+    const OIIO::ImageBuf color = color_image(fb);  // the buffer as it is: the last one = render
+    OIIO::ImageBuf mask = mask_image(color, step);
+    outline_step(mask, frame, g, begin, end);
     write_image(color, (fs::path(steps.dir) / ("color_" + number + ".png")).string());
     write_image(mask, (fs::path(steps.dir) / ("mask_" + number + ".png")).string());
     if ((f - 1) % animation_every == 0 || f == frames) {
       OIIO::ImageBuf pair(OIIO::ImageSpec(2 * w, h, 3, OIIO::TypeDesc::UINT8));
-      IBA::paste(pair, 0, 0, 0, 0, color);
+      OIIO::ImageBuf outlined = color.copy(OIIO::TypeDesc::UINT8);
+      outline_step(outlined, frame, g, begin, end);
+      IBA::paste(pair, 0, 0, 0, 0, outlined);
       IBA::paste(pair, w, 0, 0, 0, mask);
       animation.push_back(std::move(pair));
     }

@@ -3,9 +3,9 @@
 // submission order, as numbered PNGs, plus a contact sheet.
 //
 //   DIR/color_0001.png   the image so far (the shared fragment stage, shade_image, run on
-//                        the visibility buffer as it stands), the step's triangles outlined
-//   DIR/mask_0001.png    the step's fragments: green where one passed the depth test, red
-//                        where all failed, the image dimmed elsewhere
+//                        the visibility buffer as it stands; the last one is the render)
+//   DIR/mask_0001.png    the step's triangles outlined and their fragments: green where one
+//                        passed the depth test, red where all failed, the image dimmed elsewhere
 //   DIR/depth_0001.png   the z-buffer: each pixel's window depth as eye depth through a colour
 //                        map (viridis; bright is near), spread over the eye depths visible in
 //                        the final image (the same scale in every frame), pixels still at the
@@ -14,7 +14,8 @@
 //                        --no-depth-test the z-buffer is never written (as in OpenGL, where
 //                        disabling GL_DEPTH_TEST also stops depth writes), so it stays clear.
 //   DIR/contact_sheet.png   up to 48 of the steps, evenly spaced, the last one included
-//   DIR/steps.gif        the sequence animated (colour and mask side by side; OpenImageIO's
+//   DIR/steps.gif        the sequence animated (colour, outlined, and mask side by side;
+//   OpenImageIO's
 //                        GIF writer does multi-image files), at most kMaxAnimationFrames frames
 //                        (every k-th step beyond that, the last one included)
 //

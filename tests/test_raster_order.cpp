@@ -180,7 +180,7 @@ TEST_CASE("rayster raster --order and --profile on the command line", "[raster][
   }
 }
 
-TEST_CASE("--steps masks show the step's passed and failed fragments; steps.gif animates all",
+TEST_CASE("steps masks show each step's passed and failed fragments and steps.gif has every step",
           "[raster][order]") {
   using namespace rayster::testing;
   TempDir dir;
