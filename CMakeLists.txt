@@ -24,6 +24,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# cpp-httplib for `rayster serve` (Debian's libcpp-httplib-dev ships no CMake config, only
+# cpp-httplib.pc, whose compile flags (OpenSSL, zlib, Brotli support) change the library's
+# class layouts, so they must come from it: PkgConfig::HTTPLIB carries them).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # Optional: real OpenGL through OSMesa (Debian's libosmesa6-dev; Mesa's llvmpipe), the third
 # opinion of `rayster gl`, `rayster compare --with-gl` and `rayster bench raster` (docs/gl.md).

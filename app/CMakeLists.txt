@@ -8,9 +8,17 @@ if(RAYSTER_HAVE_GL)
 else()
   list(FILTER SOURCES EXCLUDE REGEX "/(cmd_gl|bench_gl|gl_render)\\.cpp$")
 endif()
-add_executable(rayster ${SOURCES})
+# `rayster serve`'s page (app/web/) compiled in: web_assets.cpp is made from its files.
+file(GLOB WEB_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DWEB_DIR=${CMAKE_CURRENT_SOURCE_DIR}/web
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/web_assets.cmake
+  DEPENDS ${WEB_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/web_assets.cmake
+  COMMENT "Compiling the viewer's page (app/web/) into the program")
+add_executable(rayster ${SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 target_link_libraries(rayster PRIVATE rayster_common rayster_raycast rayster_raster rayster_compare
-                      CLI11::CLI11 rayster_warnings)
+                      CLI11::CLI11 PkgConfig::HTTPLIB rayster_warnings)
 if(RAYSTER_HAVE_GL)
   target_link_libraries(rayster PRIVATE rayster_gl)  # defines RAYSTER_HAVE_GL
 endif()

@@ -42,6 +42,7 @@
 #include "common/frame.h"
 #include "common/image_io.h"
 #include "common/scene_loader.h"
+#include "common/scene_overrides.h"
 #include "compare/against.h"
 #include "compare/compare.h"
 #include "compare/gl_agreement.h"
@@ -73,6 +74,7 @@ struct CompareArgs {
   bool list_mutations = false;
   bool quiet = false;
   bool with_gl = false;
+  std::vector<std::string> set;  // --set POINTER=VALUE (common/scene_overrides.h)
 };
 
 bool is_exr(const std::string& path) {
@@ -184,7 +186,7 @@ void run_scene_mode(const CompareArgs& args) {
           scene_path, "--mutate",
           fmt::format("the scene of mutation {} is not here; give a SCENE", mutation->name));
   }
-  Scene scene = scene_path.empty() ? default_scene() : load_scene(scene_path);
+  Scene scene = load_scene_with_overrides(scene_path, parse_overrides(args.set));
   note_scene_warnings(scene);
   if (size) {
     scene.image.width = size->x;
@@ -209,7 +211,9 @@ void run_scene_mode(const CompareArgs& args) {
 
   const int w = scene.image.width, h = scene.image.height;
   const std::string shading = to_string(base.shading);
-  const std::string cull = base.cull == CullMode::Back ? " --cull back" : "";
+  // The edits (--set) are part of every command shown, so each one renders this scene.
+  const std::string cull = (base.cull == CullMode::Back ? " --cull back" : "") +
+                           override_arguments(parse_overrides(args.set));
   std::string raster_extra = cull;
   if (options.raster.interp == Interpolation::Affine) raster_extra += " --interp affine";
   if (!options.raster_only.depth_test) raster_extra += " --no-depth-test";
@@ -310,7 +314,7 @@ void run_file_mode(const CompareArgs& args) {
   RenderOptions options;
   if (!args.shading.empty()) options.shading = parse_shading(args.shading);
   if (!args.scene.empty()) {
-    scene = load_scene(args.scene);
+    scene = load_scene_with_overrides(args.scene, parse_overrides(args.set));
     scene->image.width = a.width;
     scene->image.height = a.height;
     frame = std::make_unique<Frame>(*scene, options);
@@ -468,6 +472,7 @@ void add_compare_command(CLI::App& app) {
                   "(Rayster's reference and the diagnosis's words; default raycast)")
       ->check(CLI::IsMember({"raster", "raycast"}));
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
+  add_set_option(*cmd, args->set);
   cmd->callback([args] { run_compare_command(*args); });
 }
 

@@ -24,6 +24,7 @@
 #include "common/frame.h"
 #include "common/image_io.h"
 #include "common/scene_loader.h"
+#include "common/scene_overrides.h"
 #include "raster/viewport.h"
 
 namespace rayster::app {
@@ -196,6 +197,7 @@ void add_info_command(CLI::App& app) {
     std::string vertex;
     bool json = false;
     std::string geometry;
+    std::vector<std::string> set;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd =
@@ -208,9 +210,10 @@ void add_info_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "With --vertex: print one JSON document");
   cmd->add_option("--geometry", args->geometry,
                   "FILE.json: write every object's triangles and vertices in every space");
+  add_set_option(*cmd, args->set);
   cmd->callback([args] {
     if (args->json && args->vertex.empty()) throw InputError("", "--json", "--json needs --vertex");
-    Scene scene = args->scene_path.empty() ? default_scene() : load_scene(args->scene_path);
+    Scene scene = load_scene_with_overrides(args->scene_path, parse_overrides(args->set));
     if (!args->size.empty()) {
       const ivec2 size = parse_size(args->size, "--size");
       scene.image.width = size.x;

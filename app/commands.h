@@ -23,5 +23,7 @@ void add_bench_compare_command(CLI::App& bench);
 // Only in a build with OpenGL (OSMesa; RAYSTER_HAVE_GL): `rayster gl` and `rayster bench gl`.
 void add_gl_command(CLI::App& app);
 void add_bench_gl_command(CLI::App& bench);
+// `rayster serve`: the classroom viewer (app/cmd_serve.cpp, docs/viewer.md).
+void add_serve_command(CLI::App& app);
 
 }  // namespace rayster::app

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   using namespace rayster::app;
+  add_serve_command(app);
   add_info_command(app);
   add_raycast_command(app);
   add_raster_command(app);

@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "common/image_io.h"
 #include "common/scene_loader.h"
+#include "common/scene_overrides.h"
 
 namespace rayster::app {
 
@@ -36,6 +37,15 @@ void add_render_options(CLI::App& cmd, RenderArgs& args) {
   cmd.add_option("--profile", args.profile,
                  "Print image row ROW (0 at the top) as CSV on standard output: a header, then "
                  "one line per pixel with its colour, eye depth Z, objectID, primID and normal");
+  add_set_option(cmd, args.set);
+}
+
+void add_set_option(CLI::App& cmd, std::vector<std::string>& set) {
+  cmd.add_option("--set", set,
+                 "Edit the scene before it is loaded: POINTER=VALUE, a JSON Pointer into the "
+                 "scene file and a JSON value (repeatable), e.g. --set /camera/near=0.5")
+      ->take_all()
+      ->allow_extra_args(false);
 }
 
 void add_path_options(CLI::App& cmd, RenderArgs& args) {
@@ -140,6 +150,7 @@ Scene prepare(RenderArgs& args) {
   std::optional<ivec2> size;
   if (!args.size.empty()) size = parse_size(args.size, "--size");
   if (!args.explain.empty()) args.explain_pixel = parse_pixel(args.explain, "--explain");
+  const std::vector<SceneOverride> overrides = parse_overrides(args.set);
   if (args.json && !args.explain_pixel && !args.counters)
     throw InputError("", "--json", "goes with --explain X,Y or --counters");
   if (!args.profile.empty()) {
@@ -157,7 +168,7 @@ Scene prepare(RenderArgs& args) {
   if (!args.output.empty()) check_output(args.output, "-o", ".png", args.scene_path);
   if (!args.aov.empty()) check_output(args.aov, "--aov", ".exr", args.scene_path);
 
-  Scene scene = args.scene_path.empty() ? default_scene() : load_scene(args.scene_path);
+  Scene scene = load_scene_with_overrides(args.scene_path, overrides);
   note_scene_warnings(scene);
   if (size) {
     scene.image.width = size->x;

@@ -1,6 +1,7 @@
 // render_cli.h: the command-line options every render subcommand shares (raycast, raster, ...):
 //   [SCENE] -o OUT.png [--aov OUT.exr] [--shading flat|gouraud|phong] [--size WxH]
 //   [--threads N] [--cull none|back] [--explain X,Y [--json]] [--profile ROW]
+//   [--set POINTER=VALUE ...]
 // and the shared work around a render: load the scene (or the built-in default), apply
 // --size, check output paths before rendering, write the outputs atomically.
 #pragma once
@@ -8,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/framebuffer.h"
 #include "common/math.h"
@@ -27,9 +29,10 @@ struct RenderArgs {
   std::string explain;  // "X,Y" ("" = no explain)
   bool json = false;
   bool quiet = false;
-  std::string path = "fast";  // --path fast|reference (raycast, raster)
-  bool counters = false;      // --counters (raycast, raster): through the reference path
-  std::string profile;  // --profile ROW ("" = none)
+  std::string path = "fast";     // --path fast|reference (raycast, raster)
+  bool counters = false;         // --counters (raycast, raster): through the reference path
+  std::string profile;           // --profile ROW ("" = none)
+  std::vector<std::string> set;  // --set POINTER=VALUE, in order (common/scene_overrides.h)
 
   RenderOptions options;  // parsed from the strings above by prepare()
   std::optional<ivec2> explain_pixel;
@@ -52,6 +55,9 @@ Scene prepare(RenderArgs& args);
 
 // Writes the PNG (and the EXR if asked) atomically; with --profile ROW, prints that row as CSV.
 void write_outputs(const RenderArgs& args, const Framebuffer& fb);
+
+// Adds `--set POINTER=VALUE` (repeatable) to a subcommand that reads a scene.
+void add_set_option(CLI::App& cmd, std::vector<std::string>& set);
 
 // "WxH" -> (W, H); throws InputError naming `option`.
 // One line on stderr when the scene's OBJ or MTL files had something not drawn as written

@@ -8,7 +8,7 @@ if(NOT RAYSTER_HAVE_GL)
 endif()
 add_executable(rayster_tests ${TEST_SOURCES})
 target_link_libraries(rayster_tests PRIVATE rayster_common rayster_raycast rayster_raster
-                      rayster_compare Catch2::Catch2 rayster_warnings)
+                      rayster_compare Catch2::Catch2 PkgConfig::HTTPLIB rayster_warnings)
 if(RAYSTER_HAVE_GL)
   target_link_libraries(rayster_tests PRIVATE rayster_gl)
 endif()

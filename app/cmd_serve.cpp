@@ -1,0 +1,671 @@
+// cmd_serve.cpp: `rayster serve [SCENE|DIR ...] [--port 8080] [--host 127.0.0.1]`, the
+// classroom viewer (app/cmd_serve.h says what it serves; docs/viewer.md how to use it).
+#include "app/cmd_serve.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
+#include <fmt/core.h>
+#include <httplib.h>
+#include <pthread.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
+
+#include "app/commands.h"
+#include "app/render_cli.h"
+#include "app/web_assets.h"
+#include "common/error.h"
+#include "common/frame.h"
+#include "common/image_io.h"
+#include "common/scene_loader.h"
+#include "common/scene_overrides.h"
+#include "common/shading_explain.h"
+#include "compare/compare.h"
+#include "compare/maps.h"
+#include "compare/mutations.h"
+#include "compare/render_both.h"
+#include "raster/explain.h"
+#include "raycast/embree_scene.h"
+#include "raycast/explain.h"
+
+namespace rayster::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct ServeArgs {
+  std::vector<std::string> inputs;
+  int port = 8080;
+  std::string host = "127.0.0.1";
+  int threads = 0;
+  int jobs = 2;
+  bool quiet = false;
+};
+
+// A request the server refuses: the status and the command line's one-line message.
+struct HttpError {
+  int status;
+  std::string message;
+};
+
+// One scene the server offers: its id (what a request names), where it comes from, and its
+// document as the loader reads it (parsed once; every request edits a copy).
+struct SceneEntry {
+  std::string id;
+  std::string label;    // the file's name, or "built-in default scene"
+  std::string path;     // "" = the built-in default scene
+  std::string command;  // the SCENE argument of the equivalent command line ("" = built in)
+  json document;
+  Scene scene;  // as loaded without edits, for the page's controls
+};
+
+std::string shell_word(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789/._-+") == std::string::npos)
+    return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string make_id(const fs::path& file, const std::map<std::string, std::size_t>& taken) {
+  std::string base;
+  for (char c : file.stem().string())
+    base += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  if (base.empty()) base = "scene";
+  std::string id = base;
+  for (int n = 2; taken.count(id) != 0; ++n) id = fmt::format("{}-{}", base, n);
+  return id;
+}
+
+// The scenes named on the command line: files as given, folders' *.json files in name order;
+// none: the built-in scene and, from the repository, scenes/. A file named explicitly that
+// the loader refuses stops the server (exit 2); a refused file in a folder is skipped with a
+// note (a folder may hold scenes of a newer format).
+std::vector<SceneEntry> collect_scenes(const std::vector<std::string>& inputs, bool quiet) {
+  std::vector<SceneEntry> scenes;
+  std::map<std::string, std::size_t> ids;
+  const auto add = [&](const std::string& path, bool explicit_file) {
+    SceneEntry e;
+    e.path = path;
+    try {
+      e.document = read_scene_document(path);
+      e.scene = scene_from_document(e.document, {}, path);
+    } catch (const InputError& error) {
+      if (explicit_file) throw;
+      if (!quiet) fmt::print("rayster serve: skipping {}\n", error.what());
+      return;
+    }
+    e.id = path.empty() ? "default" : make_id(path, ids);
+    e.label = path.empty() ? "built-in default scene" : fs::path(path).filename().string();
+    e.command = path.empty() ? "" : shell_word(path);
+    ids[e.id] = scenes.size();
+    scenes.push_back(std::move(e));
+  };
+  std::vector<std::string> sources = inputs;
+  if (sources.empty()) {
+    add("", true);
+    std::error_code ec;
+    if (fs::is_directory("scenes", ec)) sources.push_back("scenes");
+  }
+  for (const std::string& source : sources) {
+    std::error_code ec;
+    if (fs::is_directory(source, ec)) {
+      std::vector<std::string> files;
+      for (const auto& entry : fs::directory_iterator(source, ec))
+        if (entry.is_regular_file() && entry.path().extension() == ".json")
+          files.push_back(entry.path().string());
+      std::sort(files.begin(), files.end());
+      for (const std::string& f : files) add(f, false);
+    } else {
+      add(source, true);
+    }
+  }
+  if (scenes.empty())
+    throw InputError("", "scenes", "no scene to serve (give scene files or folders)");
+  return scenes;
+}
+
+// ---- requests ---------------------------------------------------------------------------
+
+struct RenderRequest {
+  const SceneEntry* scene = nullptr;
+  std::string shading = "phong", interp = "perspective", cull = "none", size, mutation;
+  std::vector<std::string> set;
+  std::optional<ivec2> pixel;  // /api/explain
+};
+
+std::string describe(const json& v) {
+  switch (v.type()) {
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::boolean:
+      return "true/false";
+    case json::value_t::null:
+      return "null";
+    default:
+      return "a number";
+  }
+}
+
+std::string string_field(const json& body, const char* key, const std::string& fallback) {
+  const auto it = body.find(key);
+  if (it == body.end()) return fallback;
+  if (!it->is_string())
+    throw HttpError{400,
+                    fmt::format("request: /{}: expected a string, got {}", key, describe(*it))};
+  return it->get<std::string>();
+}
+
+int int_field(const json& body, const char* key) {
+  const auto it = body.find(key);
+  if (it == body.end()) throw HttpError{400, fmt::format("request: missing field \"{}\"", key)};
+  if (!it->is_number_integer())
+    throw HttpError{400, fmt::format("request: /{}: expected an integer, got {}", key, it->dump())};
+  const auto v = it->get<long long>();
+  if (v < -1'000'000 || v > 1'000'000)
+    throw HttpError{400, fmt::format("request: /{}: {} is out of range", key, v)};
+  return int(v);
+}
+
+RenderRequest parse_request(const std::string& text, const std::vector<SceneEntry>& scenes,
+                            bool explain) {
+  json body;
+  try {
+    body = json::parse(text);
+  } catch (const json::exception& e) {
+    std::string what = e.what();
+    const auto colon = what.find("] ");
+    throw HttpError{400, "request: the body is not JSON: " +
+                             (colon == std::string::npos ? what : what.substr(colon + 2))};
+  }
+  if (!body.is_object())
+    throw HttpError{400, "request: expected a JSON object, got " + describe(body)};
+  static const std::vector<std::string> known{"scene",    "shading", "interp", "cull", "size",
+                                              "mutation", "set",     "x",      "y"};
+  for (const auto& item : body.items())
+    if (std::find(known.begin(), known.end(), item.key()) == known.end() ||
+        (!explain && (item.key() == "x" || item.key() == "y")))
+      throw HttpError{400, fmt::format("request: unknown field \"{}\"", item.key())};
+
+  RenderRequest r;
+  const std::string id = string_field(body, "scene", "default");
+  for (const SceneEntry& s : scenes)
+    if (s.id == id) r.scene = &s;
+  if (r.scene == nullptr) {
+    // Never a path: only a listed id names a scene (the id is not echoed raw).
+    std::string shown = id.substr(0, 64);
+    for (char& c : shown)
+      if (static_cast<unsigned char>(c) < 0x20 || c == '"') c = '?';
+    throw HttpError{404, fmt::format("request: /scene: unknown scene \"{}\" (GET /api/scenes "
+                                     "lists the scenes served)",
+                                     shown)};
+  }
+  r.shading = string_field(body, "shading", r.shading);
+  r.interp = string_field(body, "interp", r.interp);
+  r.cull = string_field(body, "cull", r.cull);
+  r.size = string_field(body, "size", "");
+  r.mutation = string_field(body, "mutation", "");
+  if (const auto it = body.find("set"); it != body.end()) {
+    if (!it->is_array())
+      throw HttpError{400, "request: /set: expected an array of \"POINTER=VALUE\" strings"};
+    if (it->size() > kServeMaxEdits)
+      throw HttpError{
+          413, fmt::format("request: /set: at most {} edits, got {}", kServeMaxEdits, it->size())};
+    for (const json& s : *it) {
+      if (!s.is_string())
+        throw HttpError{400, "request: /set: expected an array of \"POINTER=VALUE\" strings"};
+      r.set.push_back(s.get<std::string>());
+    }
+  }
+  if (explain) r.pixel = ivec2{int_field(body, "x"), int_field(body, "y")};
+  return r;
+}
+
+// What a request renders: the edited scene and both renderers' options, every input checked
+// with the command line's own functions (so the same messages).
+struct Job {
+  Scene scene;
+  RenderOptions base;
+  const compare::Mutation* mutation = nullptr;
+  compare::MutatedOptions options;
+  std::string sets;  // " --set '...'" for the command lines
+};
+
+Job prepare_job(const RenderRequest& r) {
+  Job job;
+  try {
+    job.base.shading = parse_shading(r.shading);
+    job.base.interp = parse_interp(r.interp);
+    job.base.cull = parse_cull(r.cull);
+    job.mutation = r.mutation.empty() ? nullptr : &compare::find_mutation(r.mutation);
+    const std::vector<SceneOverride> overrides = parse_overrides(r.set);
+    std::optional<ivec2> size;
+    if (!r.size.empty()) size = parse_size(r.size, "--size");
+    job.scene = scene_from_document(r.scene->document, overrides, r.scene->path);
+    if (size) {
+      job.scene.image.width = size->x;
+      job.scene.image.height = size->y;
+    }
+    job.sets = override_arguments(overrides);
+  } catch (const InputError& e) {
+    throw HttpError{400, e.what()};
+  }
+  const int w = job.scene.image.width, h = job.scene.image.height;
+  if (w > kServeMaxSide || h > kServeMaxSide || (long long)w * h > kServeMaxPixels)
+    throw HttpError{413, fmt::format("--size: {}x{} is larger than the viewer's limit ({} per "
+                                     "side, {} pixels)",
+                                     w, h, kServeMaxSide, kServeMaxPixels)};
+  if (job.scene.triangle_count() > kServeMaxTriangles)
+    throw HttpError{413, fmt::format("the scene has {} triangles, more than the viewer's limit "
+                                     "({})",
+                                     job.scene.triangle_count(), kServeMaxTriangles)};
+  if (r.pixel) {
+    const ivec2 p = *r.pixel;
+    if (p.x < 0 || p.y < 0 || p.x >= w || p.y >= h)
+      throw HttpError{400, fmt::format("--explain: pixel {},{} is outside the {}x{} image (x in "
+                                       "[0, {}], y in [0, {}])",
+                                       p.x, p.y, w, h, w - 1, h - 1)};
+  }
+  job.options = compare::apply(job.mutation, job.base, raster::RasterOptions{});
+  return job;
+}
+
+// The command lines that make the same images (shown on the page, pasteable into a note).
+json command_lines(const RenderRequest& r, const Job& job) {
+  const std::string scene = r.scene->command.empty() ? "" : " " + r.scene->command;
+  std::string common = fmt::format(" --shading {} --size {}x{}", to_string(job.base.shading),
+                                   job.scene.image.width, job.scene.image.height);
+  if (job.base.cull == CullMode::Back) common += " --cull back";
+  std::string raster_extra;
+  if (job.options.raster.interp == Interpolation::Affine) raster_extra += " --interp affine";
+  if (!job.options.raster_only.depth_test) raster_extra += " --no-depth-test";
+  std::string compare_extra = job.base.interp == Interpolation::Affine ? " --interp affine" : "";
+  if (job.mutation) compare_extra += fmt::format(" --mutate {}", job.mutation->name);
+  return {{"raycast", "rayster raycast" + scene + common + " --robust" + job.sets},
+          {"raster", "rayster raster" + scene + common + raster_extra + job.sets},
+          {"compare",
+           "rayster compare" + scene + common + compare_extra + job.sets + " --out compare-out"},
+          {"mutated", job.mutation ? std::string(job.mutation->renderer) : std::string()}};
+}
+
+// ---- images -----------------------------------------------------------------------------
+
+// An image as an 8-bit PNG in a data: URL (OpenImageIO writes it into memory; nothing on disk).
+std::string png_data_url(const OIIO::ImageBuf& image) {
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput io(bytes);
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out) throw std::runtime_error("OpenImageIO has no PNG writer");
+  OIIO::ImageSpec spec = image.spec();
+  spec.set_format(OIIO::TypeDesc::UINT8);
+  spec.attribute("png:compressionLevel", 1);  // speed over size: the page is on the LAN
+  if (!out->set_ioproxy(&io) || !out->open("image.png", spec) || !image.write(out.get()) ||
+      !out->close())
+    throw std::runtime_error("PNG encoding failed: " + out->geterror());
+  return "data:image/png;base64," + OIIO::Strutil::base64_encode(OIIO::string_view(
+                                        reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+std::string hex_color(vec3 c) {
+  return fmt::format("#{:02x}{:02x}{:02x}", to_8bit(c.x), to_8bit(c.y), to_8bit(c.z));
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+json render_answer(const RenderRequest& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Job job = prepare_job(r);
+  const compare::RenderedPair pair = compare::render_both(job.scene, job.options);
+  const double render_ms = ms_since(t0);
+
+  const auto t1 = std::chrono::steady_clock::now();
+  compare::CompareInput in;
+  in.mode = "scene";
+  in.scene = r.scene->label;
+  in.shading = to_string(job.base.shading);
+  in.interp = to_string(job.options.raster.interp);
+  in.mutation = job.mutation;
+  in.a = {"ray caster", "", &pair.raycast, pair.raycast_frame.get(), &pair.raycast_hits, ""};
+  in.b = {"rasterizer", "", &pair.raster, pair.raster_frame.get(), &pair.raster_hits, ""};
+  in.geometry = pair.raycast_frame.get();
+  const compare::CompareResult c = compare::run_compare(in);
+  const double compare_ms = ms_since(t1);
+
+  const auto t2 = std::chrono::steady_clock::now();
+  json images = {{"raycast", png_data_url(compare::render_image(pair.raycast))},
+                 {"raster", png_data_url(compare::render_image(pair.raster))},
+                 {"classes", png_data_url(compare::class_layer(pair.raycast, c.classes))},
+                 {"color_diff", png_data_url(compare::heat_layer(c.color.per_pixel, 0,
+                                                                 compare::HeatScale{}, c.classes))},
+                 {"depth_diff", png_data_url(compare::depth_layer(c.classes))}};
+  const double maps_ms = ms_since(t2);
+
+  json legend = json::array();
+  for (int d = 0; d < compare::kDetailCount; ++d) {
+    const auto detail = compare::Detail(d);
+    const std::size_t n = c.classes.count(detail);
+    if (n == 0) continue;
+    legend.push_back({{"key", compare::key(detail)},
+                      {"name", compare::name(detail)},
+                      {"class", compare::name(compare::class_of(detail))},
+                      {"color", detail == compare::Detail::SameTriangle ||
+                                        detail == compare::Detail::BothBackground
+                                    ? std::string()
+                                    : hex_color(compare::detail_color(detail))},
+                      {"pixels", n}});
+  }
+  json counts = json::object();
+  for (int k = 0; k < compare::kClassCount; ++k)
+    counts[std::string(compare::key(compare::PixelClass(k)))] =
+        c.classes.count(compare::PixelClass(k));
+  json checks = json::array();
+  for (const compare::Check& check : c.checks)
+    checks.push_back(
+        {{"name", check.name}, {"rule", check.rule}, {"value", check.value}, {"pass", check.pass}});
+  json answer = {{"scene", r.scene->id},
+                 {"width", job.scene.image.width},
+                 {"height", job.scene.image.height},
+                 {"triangles", job.scene.triangle_count()},
+                 {"verdict", c.agree ? "agree" : "disagree"},
+                 {"counts", counts},
+                 {"legend", legend},
+                 {"checks", checks},
+                 {"color_max", c.color.stats.max},
+                 {"color_scale", compare::HeatScale{}.describe()},
+                 {"commands", command_lines(r, job)},
+                 {"images", images}};
+  if (c.mutation)
+    answer["mutation"] = {{"name", job.mutation->name},
+                          {"renderer", job.mutation->renderer},
+                          {"change", job.mutation->change},
+                          {"lesson", job.mutation->lesson},
+                          {"expected", compare::to_string(job.mutation->expected)},
+                          {"detected", c.mutation->detected},
+                          {"observed", c.mutation->observed}};
+  answer["server_ms"] = {
+      {"render", render_ms}, {"compare", compare_ms}, {"maps", maps_ms}, {"total", ms_since(t0)}};
+  return answer;
+}
+
+json explain_answer(const RenderRequest& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Job job = prepare_job(r);
+  // As `rayster raycast --robust --explain X,Y --json` and `rayster raster --explain X,Y
+  // --json` (the command lines the page shows): the same frames compare renders.
+  const Frame raycast_frame(job.scene, job.options.raycast);
+  const raycast::EmbreeScene embree(raycast_frame,
+                                    raycast::render_scene_options(raycast_frame, true));
+  const raycast::RayExplanation a = raycast::explain_pixel(embree, *r.pixel);
+  const Frame raster_frame(job.scene, job.options.raster);
+  const raster::RasterExplanation b =
+      raster::explain_pixel(raster_frame, job.options.raster_only, *r.pixel);
+  const json commands = command_lines(r, job);
+  const std::string at = fmt::format(" --explain {},{} --json", r.pixel->x, r.pixel->y);
+  return {{"pixel", {r.pixel->x, r.pixel->y}},
+          {"raycast", raycast::to_json(a, raycast_frame)},
+          {"raster", raster::to_json(b, raster_frame)},
+          {"commands",
+           {{"raycast", commands["raycast"].get<std::string>() + at},
+            {"raster", commands["raster"].get<std::string>() + at}}},
+          {"server_ms", ms_since(t0)}};
+}
+
+// The page's controls need each scene's editable values, as loaded (defaults filled in).
+json scene_list(const std::vector<SceneEntry>& scenes) {
+  json list = json::array();
+  for (const SceneEntry& s : scenes) {
+    const CameraSettings& c = s.scene.camera;
+    json lights = json::array();
+    for (const Light& l : s.scene.lights)
+      lights.push_back({{"name", l.name},
+                        {"position", to_json(l.position)},
+                        {"ambient", to_json(l.ambient)},
+                        {"diffuse", to_json(l.diffuse)},
+                        {"specular", to_json(l.specular)},
+                        {"constant_attenuation", l.constant_attenuation},
+                        {"linear_attenuation", l.linear_attenuation},
+                        {"quadratic_attenuation", l.quadratic_attenuation},
+                        {"spot_cutoff", l.spot_cutoff},
+                        {"spot_exponent", l.spot_exponent}});
+    json materials = json::array();
+    const auto doc_materials = s.document.find("materials");
+    for (const Material& m : s.scene.materials)
+      if (doc_materials != s.document.end() && doc_materials->is_object() &&
+          doc_materials->contains(m.name))
+        materials.push_back({{"name", m.name}, {"shininess", m.shininess}});
+    list.push_back({{"id", s.id},
+                    {"label", s.label},
+                    {"width", s.scene.image.width},
+                    {"height", s.scene.image.height},
+                    {"triangles", s.scene.triangle_count()},
+                    {"camera",
+                     {{"eye", to_json(c.eye)},
+                      {"center", to_json(c.center)},
+                      {"up", to_json(c.up)},
+                      {"fovy", c.fovy},
+                      {"near", c.near},
+                      {"far", c.far}}},
+                    {"lights", lights},
+                    {"materials", materials}});
+  }
+  json mutations = json::array();
+  for (const compare::Mutation& m : compare::mutation_catalogue())
+    mutations.push_back({{"name", m.name},
+                         {"renderer", m.renderer},
+                         {"change", m.change},
+                         {"lesson", m.lesson},
+                         {"expected", compare::to_string(m.expected)}});
+  return {{"scenes", list},
+          {"mutations", mutations},
+          {"limits",
+           {{"max_side", kServeMaxSide},
+            {"max_pixels", kServeMaxPixels},
+            {"max_body_bytes", kServeMaxBody},
+            {"max_edits", kServeMaxEdits},
+            {"max_triangles", kServeMaxTriangles}}}};
+}
+
+// ---- the server -------------------------------------------------------------------------
+
+// At most `size` renders at once; a request that finds the pool full is answered 503 at
+// once (Retry-After), never queued.
+class RenderPool {
+ public:
+  explicit RenderPool(int size) : free_(size) {}
+  bool try_acquire() {
+    int n = free_.load();
+    while (n > 0)
+      if (free_.compare_exchange_weak(n, n - 1)) return true;
+    return false;
+  }
+  void release() { free_.fetch_add(1); }
+
+ private:
+  std::atomic<int> free_;
+};
+
+void send_json(httplib::Response& res, int status, const json& body) {
+  res.status = status;
+  res.set_header("Cache-Control", "no-store");
+  res.set_content(body.dump(), "application/json");
+}
+
+void send_error(httplib::Response& res, int status, const std::string& message) {
+  send_json(res, status, {{"error", message}});
+}
+
+bool is_loopback(const std::string& host) {
+  return host == "127.0.0.1" || host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+void run_serve(const ServeArgs& args) {
+  if (args.port < 0 || args.port > 65535)
+    throw InputError("", "--port", fmt::format("expected 0 .. 65535, got {}", args.port));
+  if (args.jobs < 1 || args.jobs > 64)
+    throw InputError("", "--jobs", fmt::format("expected 1 .. 64, got {}", args.jobs));
+  const std::vector<SceneEntry> scenes = collect_scenes(args.inputs, args.quiet);
+  const json listing = scene_list(scenes);
+
+  std::optional<tbb::global_control> limit;
+  if (args.threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(args.threads));
+
+  // SIGINT and SIGTERM are taken by one thread (sigwait), which stops the server; every
+  // other thread, the server's included, has them blocked.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  httplib::Server server;
+  // Connections are handled by a fixed set of threads; idle keep-alive connections are
+  // closed after a second so that a few clients cannot hold every thread.
+  const std::size_t connection_threads = std::size_t(std::max(8, 4 * args.jobs));
+  server.new_task_queue = [connection_threads] {
+    return new httplib::ThreadPool(connection_threads);
+  };
+  server.set_keep_alive_timeout(1);
+  server.set_read_timeout(5, 0);
+  server.set_write_timeout(10, 0);
+  server.set_payload_max_length(kServeMaxBody);
+  server.set_default_headers(
+      {{"X-Content-Type-Options", "nosniff"},
+       {"Content-Security-Policy", "default-src 'self'; img-src 'self' data:; style-src 'self'"}});
+  server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;  // a handler's own answer
+    std::string message =
+        fmt::format("{} {}: {}", req.method, req.path.substr(0, 200),
+                    res.status == 404 ? "no such page or API call (GET /, GET /api/scenes, "
+                                        "POST /api/render, POST /api/explain)"
+                                      : fmt::format("HTTP {}", res.status));
+    if (res.status == 413)
+      message = fmt::format("request: the body is larger than the limit ({} bytes)", kServeMaxBody);
+    send_error(res, res.status, message);
+  });
+  server.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+        std::string what = "unknown";
+        try {
+          std::rethrow_exception(ep);
+        } catch (const std::exception& e) {
+          what = e.what();
+        } catch (...) {
+        }
+        send_error(res, 500, "internal error: " + what);
+      });
+
+  for (const WebAsset& asset : web_assets()) {
+    const std::string route = asset.path == "/index.html" ? "/" : std::string(asset.path);
+    server.Get(route, [asset](const httplib::Request&, httplib::Response& res) {
+      res.set_header("Cache-Control", "no-cache");
+      res.set_content(std::string(asset.body), std::string(asset.type));
+    });
+  }
+  server.Get("/api/scenes", [&listing](const httplib::Request&, httplib::Response& res) {
+    send_json(res, 200, listing);
+  });
+
+  RenderPool pool(args.jobs);
+  const auto work = [&](bool explain) {
+    return [&, explain](const httplib::Request& req, httplib::Response& res) {
+      if (!pool.try_acquire()) {
+        res.set_header("Retry-After", "1");
+        return send_error(
+            res, 503, fmt::format("busy: {} render(s) running, try again in a second", args.jobs));
+      }
+      struct Release {
+        RenderPool& p;
+        ~Release() { p.release(); }
+      } release{pool};
+      try {
+        const RenderRequest r = parse_request(req.body, scenes, explain);
+        send_json(res, 200, explain ? explain_answer(r) : render_answer(r));
+      } catch (const HttpError& e) {
+        send_error(res, e.status, e.message);
+      } catch (const InputError& e) {
+        send_error(res, 400, e.what());
+      }
+    };
+  };
+  server.Post("/api/render", work(false));
+  server.Post("/api/explain", work(true));
+
+  const int port = args.port == 0 ? server.bind_to_any_port(args.host)
+                                  : (server.bind_to_port(args.host, args.port) ? args.port : -1);
+  if (port < 0)
+    throw InputError("", "--host/--port",
+                     fmt::format("cannot listen on {}:{} (in use, or not an address of this "
+                                 "machine)",
+                                 args.host, args.port));
+  const std::string url = fmt::format(
+      "http://{}:{}/", args.host.find(':') != std::string::npos ? "[" + args.host + "]" : args.host,
+      port);
+  fmt::print("rayster serve: {} scene(s) on {}\n", scenes.size(), url);
+  if (is_loopback(args.host))
+    fmt::print("  only this machine can open it (--host 0.0.0.0 for a classroom network)\n");
+  else
+    fmt::print(
+        "  listening on {}: every machine that can reach this address can open the page and "
+        "render the {} scene(s) listed (no files are read or written on request); Ctrl-C "
+        "stops it\n",
+        args.host, scenes.size());
+  if (!args.quiet)
+    for (const SceneEntry& s : scenes) fmt::print("  {:24} {}\n", s.id, s.label);
+  std::fflush(stdout);
+
+  std::thread stopper([&] {
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    server.stop();
+  });
+  const bool ok = server.listen_after_bind();
+  pthread_kill(stopper.native_handle(), SIGTERM);  // wakes it if the server stopped by itself
+  stopper.join();
+  if (!args.quiet) fmt::print("rayster serve: stopped\n");
+  if (!ok) throw ExitStatus{1};
+}
+
+}  // namespace
+
+void add_serve_command(CLI::App& app) {
+  auto args = std::make_shared<ServeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "serve",
+      "The classroom viewer: a web page with both renderers side by side, the compare maps, "
+      "click a pixel for both explanations (docs/viewer.md)");
+  cmd->add_option("scenes", args->inputs,
+                  "Scene files or folders of them (default: the built-in scene and scenes/)");
+  cmd->add_option("--port", args->port, "TCP port (0: any free one)")->capture_default_str();
+  cmd->add_option("--host", args->host,
+                  "Address to listen on (127.0.0.1: this machine only; 0.0.0.0: every network)")
+      ->capture_default_str();
+  cmd->add_option("--jobs", args->jobs, "Requests rendered at once; more get 503 with Retry-After")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", args->quiet, "Print only the address");
+  cmd->callback([args] { run_serve(*args); });
+}
+
+}  // namespace rayster::app

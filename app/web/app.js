@@ -1,0 +1,509 @@
+// The viewer's page (docs/viewer.md): one module, no framework. It asks the server's JSON API
+// (app/cmd_serve.h) and draws what comes back; every scene edit is a --set POINTER=VALUE,
+// so the page can always show the command line that makes the same images.
+
+const $ = (id) => document.getElementById(id);
+
+const VIEWS = [
+  ["raycast", "ray caster"],
+  ["raster", "rasterizer"],
+  ["classes", "compare classes"],
+  ["color_diff", "colour difference (log, 1e-8 .. 1)"],
+  ["depth_diff", "depth difference (log)"],
+];
+
+const state = {
+  listing: null,
+  scene: null,       // the listing's entry of the chosen scene
+  edits: new Map(),  // pointer -> "POINTER=VALUE", in the order made
+  result: null,      // the last /api/render answer
+  images: {},        // view key -> loaded HTMLImageElement
+  pixel: null,       // [x, y] explained
+  outline: null,     // [[x, y] x 3] the explained pixel's triangle, in image coordinates
+  sequence: 0,       // of render requests, so that a late answer never overwrites a newer one
+  flipped: false,
+};
+
+function escapePointer(token) {
+  return String(token).replaceAll("~", "~0").replaceAll("/", "~1");
+}
+
+function showError(message) {
+  const box = $("error");
+  box.textContent = message || "";
+  box.hidden = !message;
+}
+
+async function post(path, body) {
+  for (;;) {
+    const response = await fetch(path, {
+      method: "POST",
+      headers: { "Content-Type": "application/json" },
+      body: JSON.stringify(body),
+    });
+    if (response.status === 503) {  // the render pool is full: wait as told, then again
+      const wait = Number(response.headers.get("Retry-After") || "1");
+      await new Promise((r) => setTimeout(r, 1000 * wait));
+      continue;
+    }
+    const answer = await response.json();
+    if (!response.ok) throw new Error(answer.error || `${path}: HTTP ${response.status}`);
+    return answer;
+  }
+}
+
+function requestBody() {
+  const body = {
+    scene: state.scene.id,
+    shading: $("shading").value,
+    interp: $("interp").value,
+    cull: $("cull").value,
+    set: [...state.edits.values()],
+  };
+  if ($("size").value.trim()) body.size = $("size").value.trim();
+  if ($("mutation").value) body.mutation = $("mutation").value;
+  return body;
+}
+
+// ---- controls --------------------------------------------------------------------------
+
+function setEdit(pointer, value, original) {
+  const text = JSON.stringify(value);
+  if (original !== undefined && text === JSON.stringify(original)) state.edits.delete(pointer);
+  else state.edits.set(pointer, `${pointer}=${text}`);
+  $("edits").value = [...state.edits.values()].join("\n");
+  render();
+}
+
+function numberInput(value, onChange, step = "any") {
+  const input = document.createElement("input");
+  input.type = "number";
+  input.step = step;
+  input.value = String(Number(value.toPrecision(6)));
+  input.addEventListener("change", () => {
+    if (input.value !== "") onChange(Number(input.value));
+  });
+  return input;
+}
+
+function labelled(text, ...inputs) {
+  const label = document.createElement("label");
+  label.append(text + " ", ...inputs);
+  return label;
+}
+
+// One number per field, or a vector as several inputs (edited as a whole array).
+function field(parent, name, pointer, original) {
+  if (Array.isArray(original)) {
+    const current = [...original];
+    const inputs = original.map((v, i) =>
+      numberInput(v, (x) => {
+        current[i] = x;
+        setEdit(pointer, current, original);
+      }));
+    inputs.forEach((input, i) => (input.dataset.pointer = `${pointer}/${i}`));
+    parent.append(labelled(name, ...inputs));
+  } else {
+    const input = numberInput(original, (x) => setEdit(pointer, x, original));
+    input.dataset.pointer = pointer;
+    parent.append(labelled(name, input));
+  }
+}
+
+function buildControls() {
+  const s = state.scene;
+  const camera = $("camera");
+  camera.replaceChildren(camera.querySelector("legend") || document.createElement("legend"));
+  camera.firstChild.textContent = "Camera";
+  for (const key of ["eye", "center", "fovy", "near", "far"])
+    field(camera, key, `/camera/${key}`, s.camera[key]);
+
+  const lights = $("lights");
+  lights.replaceChildren();
+  s.lights.forEach((light, i) => {
+    const box = document.createElement("fieldset");
+    const legend = document.createElement("legend");
+    legend.textContent = `Light ${i}${light.name ? ": " + light.name : ""}`;
+    box.append(legend);
+    const on = document.createElement("input");
+    on.type = "checkbox";
+    on.checked = true;
+    on.dataset.light = String(i);
+    on.addEventListener("change", () => {
+      // Off: no ambient, diffuse or specular contribution (the scene format has no switch).
+      for (const term of ["ambient", "diffuse", "specular"]) {
+        const pointer = `/lights/${i}/${term}`;
+        if (on.checked) state.edits.delete(pointer);
+        else state.edits.set(pointer, `${pointer}=[0,0,0,1]`);
+      }
+      $("edits").value = [...state.edits.values()].join("\n");
+      render();
+    });
+    box.append(labelled("on", on));
+    field(box, "position", `/lights/${i}/position`, light.position);
+    for (const key of ["constant_attenuation", "linear_attenuation", "quadratic_attenuation",
+                       "spot_cutoff", "spot_exponent"])
+      field(box, key.replace("_attenuation", " att.").replace("_", " "), `/lights/${i}/${key}`,
+            light[key]);
+    lights.append(box);
+  });
+
+  const materials = $("materials");
+  materials.replaceChildren(materials.querySelector("legend"));
+  for (const m of s.materials)
+    field(materials, m.name, `/materials/${escapePointer(m.name)}/shininess`, m.shininess);
+}
+
+function chooseScene(id) {
+  state.scene = state.listing.scenes.find((s) => s.id === id);
+  state.edits.clear();
+  $("edits").value = "";
+  $("size").value = "";
+  state.pixel = null;
+  state.outline = null;
+  $("explain").hidden = true;
+  buildControls();
+  render();
+}
+
+// ---- images ----------------------------------------------------------------------------
+
+function zoom() {
+  return Number($("zoom").value);
+}
+
+function drawOverlay(ctx) {
+  const z = 1;  // canvases are in image pixels; CSS scales them
+  if (state.outline) {
+    ctx.save();
+    ctx.strokeStyle = "#00e5ff";
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    state.outline.forEach(([x, y], i) => (i ? ctx.lineTo(x * z, y * z) : ctx.moveTo(x * z, y * z)));
+    ctx.closePath();
+    ctx.stroke();
+    ctx.restore();
+  }
+  if (state.pixel) {
+    const [x, y] = state.pixel;
+    ctx.save();
+    ctx.strokeStyle = "#ff2bd6";
+    ctx.strokeRect(x - 2.5, y - 2.5, 6, 6);
+    ctx.restore();
+  }
+}
+
+function drawView(key) {
+  const canvas = document.querySelector(`canvas[data-view="${key}"]`);
+  const image = state.images[key];
+  if (!canvas || !image) return;
+  canvas.width = image.naturalWidth;
+  canvas.height = image.naturalHeight;
+  canvas.style.width = `${image.naturalWidth * zoom()}px`;
+  const ctx = canvas.getContext("2d");
+  ctx.imageSmoothingEnabled = false;
+  ctx.drawImage(image, 0, 0);
+  drawOverlay(ctx);
+}
+
+function drawAB() {
+  const a = state.images[$("view-a").value], b = state.images[$("view-b").value];
+  const canvas = $("ab");
+  if (!a || !b) return;
+  canvas.width = a.naturalWidth;
+  canvas.height = a.naturalHeight;
+  canvas.style.width = `${a.naturalWidth * zoom()}px`;
+  const ctx = canvas.getContext("2d");
+  ctx.imageSmoothingEnabled = false;
+  const mode = document.querySelector('input[name="ab-mode"]:checked').value;
+  if (mode === "flip") {
+    ctx.drawImage(state.flipped ? b : a, 0, 0);
+    $("ab-showing").textContent = `showing ${state.flipped ? "B" : "A"}`;
+  } else {
+    const split = Math.round((Number($("wipe").value) / 1000) * canvas.width);
+    ctx.drawImage(a, 0, 0);
+    ctx.drawImage(b, split, 0, canvas.width - split, canvas.height, split, 0,
+                  canvas.width - split, canvas.height);
+    ctx.fillStyle = "#fff";
+    ctx.fillRect(split, 0, 1, canvas.height);
+    $("ab-showing").textContent = `A left of the line, B right`;
+  }
+  drawOverlay(ctx);
+}
+
+function redrawAll() {
+  for (const [key] of VIEWS) drawView(key);
+  drawAB();
+}
+
+function pixelOf(event) {
+  const canvas = event.currentTarget;
+  const rect = canvas.getBoundingClientRect();
+  const x = Math.floor(((event.clientX - rect.left) / rect.width) * canvas.width);
+  const y = Math.floor(((event.clientY - rect.top) / rect.height) * canvas.height);
+  return [Math.min(Math.max(x, 0), canvas.width - 1), Math.min(Math.max(y, 0), canvas.height - 1)];
+}
+
+function buildViews() {
+  const box = $("images");
+  box.replaceChildren();
+  for (const [key, label] of VIEWS) {
+    const view = document.createElement("div");
+    view.className = "view";
+    const title = document.createElement("h3");
+    title.textContent = label;
+    const scroll = document.createElement("div");
+    scroll.className = "scroll";
+    const canvas = document.createElement("canvas");
+    canvas.dataset.view = key;
+    canvas.addEventListener("click", (e) => explain(...pixelOf(e)));
+    scroll.append(canvas);
+    view.append(title, scroll);
+    box.append(view);
+  }
+  $("ab").addEventListener("click", (e) => explain(...pixelOf(e)));
+  for (const id of ["view-a", "view-b"]) {
+    const select = $(id);
+    for (const [key, label] of VIEWS) select.append(new Option(label, key));
+  }
+  $("view-b").value = "raster";
+}
+
+function loadImage(src) {
+  return new Promise((resolve, reject) => {
+    const image = new Image();
+    image.onload = () => resolve(image);
+    image.onerror = () => reject(new Error("an image did not decode"));
+    image.src = src;
+  });
+}
+
+async function render() {
+  const sequence = ++state.sequence;
+  document.body.dataset.busy = "1";
+  try {
+    const answer = await post("/api/render", requestBody());
+    if (sequence !== state.sequence) return;
+    const images = {};
+    for (const [key] of VIEWS) images[key] = await loadImage(answer.images[key]);
+    if (sequence !== state.sequence) return;
+    state.result = answer;
+    state.images = images;
+    showError("");
+    showResult(answer);
+    redrawAll();
+    if (state.pixel) explain(...state.pixel);
+    document.body.dataset.rendered = String(sequence);
+  } catch (error) {
+    if (sequence === state.sequence) showError(error.message);
+  } finally {
+    if (sequence === state.sequence) delete document.body.dataset.busy;
+  }
+}
+
+function showResult(r) {
+  const verdict = $("verdict");
+  verdict.textContent = r.verdict === "agree" ? "the renderers agree" : "the renderers disagree";
+  verdict.className = `verdict ${r.verdict}`;
+  const ms = r.server_ms;
+  $("timing").textContent = `${r.width}x${r.height}, ${r.triangles} triangles; server ` +
+    `${ms.total.toFixed(0)} ms (renders ${ms.render.toFixed(0)}, compare ${ms.compare.toFixed(0)}, ` +
+    `maps ${ms.maps.toFixed(0)})`;
+  const legend = $("legend");
+  legend.replaceChildren();
+  const counts = document.createElement("span");
+  counts.textContent = Object.entries(r.counts).map(([k, n]) => `${k.replace("_", " ")}: ${n}`).join(", ");
+  counts.dataset.counts = JSON.stringify(r.counts);
+  legend.append(counts);
+  for (const entry of r.legend) {
+    const item = document.createElement("span");
+    const swatch = document.createElement("span");
+    swatch.className = "swatch";
+    if (entry.color) swatch.style.background = entry.color;
+    item.append(swatch, `${entry.name} (${entry.class}): ${entry.pixels}`);
+    legend.append(item);
+  }
+  let text = `${r.commands.raycast}\n${r.commands.raster}\n${r.commands.compare}`;
+  if (r.mutation)
+    text += `\n\nmutation ${r.mutation.name} (${r.mutation.renderer}): ${r.mutation.change}\n` +
+      `expected: ${r.mutation.expected}; compare saw: ${r.mutation.observed}`;
+  $("commands").textContent = text;
+}
+
+// ---- explain ---------------------------------------------------------------------------
+
+const fmt = (x) => (typeof x === "number" ? Number(x.toPrecision(6)).toString() : String(x));
+const vec = (v) => (Array.isArray(v) ? `(${v.map(fmt).join(", ")})` : fmt(v));
+
+function el(tag, text, attrs = {}) {
+  const e = document.createElement(tag);
+  if (text !== undefined) e.textContent = text;
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  return e;
+}
+
+function table(headers, rows) {
+  const t = el("table");
+  const head = el("tr");
+  for (const h of headers) head.append(el("th", h));
+  t.append(head);
+  for (const { cells, className } of rows) {
+    const tr = el("tr");
+    if (className) tr.className = className;
+    for (const c of cells) tr.append(el("td", c));
+    t.append(tr);
+  }
+  return t;
+}
+
+function facts(pairs) {
+  const dl = el("dl");
+  for (const [k, v, attrs] of pairs) dl.append(el("dt", k), el("dd", v, attrs));
+  return dl;
+}
+
+function shadingPanel(s) {
+  const box = el("div");
+  box.append(el("h4", "Shading (shared: common/shading_explain)"));
+  if (!s) {
+    box.append(el("p", "background: nothing to shade"));
+    return box;
+  }
+  box.append(facts([
+    ["mode", s.mode],
+    ["facing", s.front_facing ? "front" : "back"],
+    ["weights", vec(s.weights)],
+    ["point (eye)", vec(s.lit_point_eye)],
+    ["normal (eye)", vec(s.lit_normal_eye)],
+    ["colour", vec(s.color)],
+    ["8-bit", vec(s.color8), { "data-field": "color8" }],
+  ]));
+  const l = s.lighting;
+  const rows = [
+    { cells: ["emission", "", vec(l.emission), "", "", "", ""] },
+    { cells: ["global ambient", "", vec(l.global_ambient), "", "", "", ""] },
+  ];
+  for (const j of l.lights)
+    rows.push({ cells: [`light ${j.light}${j.name ? " " + j.name : ""}`, fmt(j.attenuation) + " / " + fmt(j.spot),
+                        vec(j.ambient), vec(j.diffuse), vec(j.specular), fmt(j.n_dot_vp), fmt(j.n_dot_h)] });
+  rows.push({ cells: ["sum", "", vec(l.sum), "", "", "", ""], className: "winner" });
+  box.append(table(["term", "atten. / spot", "ambient", "diffuse", "specular", "N.VP", "N.H"], rows));
+  return box;
+}
+
+function raycastPanel(e, command) {
+  const box = $("panel-raycast");
+  box.replaceChildren(el("h3", "Ray caster: per pixel, over every object"));
+  const nearest = e.nearest === null || e.nearest === undefined ? null : e.crossings[e.nearest];
+  box.append(facts([
+    ["1. ray origin", vec(e.ray.origin)],
+    ["direction", vec(e.ray.direction)],
+    ["t range", `[${fmt(e.ray.tnear)}, ${fmt(e.ray.tfar)}]`],
+    ["objectID", nearest ? String(nearest.object) : "background", { "data-field": "object" }],
+    ["primID", nearest ? String(nearest.prim) : "background", { "data-field": "prim" }],
+    ["depth", nearest ? fmt(nearest.t) : "-", { "data-field": "depth" }],
+    ["matches the render", String(e.matches_render)],
+  ]));
+  box.append(el("h4", "2. every crossing, by t   3. the nearest is kept"));
+  box.append(table(["t", "object", "prim", "b1", "b2", "facing", "culled", ""],
+    e.crossings.map((c, i) => ({
+      cells: [fmt(c.t), `${c.object} ${c.object_name}`, String(c.prim), fmt(c.b1), fmt(c.b2), c.facing,
+              c.culled ? "yes" : "", i === e.nearest ? "nearest" : ""],
+      className: i === e.nearest ? "nearest" : "",
+    }))));
+  box.append(shadingPanel(e.shading));
+  box.append(el("pre", command));
+}
+
+function rasterPanel(e, command) {
+  const box = $("panel-raster");
+  box.replaceChildren(el("h3", "Rasterizer: per triangle, over its pixels"));
+  const hit = e.hit;
+  const bg = hit.object < 0;
+  box.append(facts([
+    ["pixel centre", vec(e.centre)],
+    ["fill rule", e.fill_rule],
+    ["depth test", String(e.depth_test)],
+    ["objectID", bg ? "background" : String(hit.object), { "data-field": "object" }],
+    ["primID", bg ? "background" : String(hit.prim), { "data-field": "prim" }],
+    ["depth", bg ? "-" : fmt(hit.depth), { "data-field": "depth" }],
+    ["z-buffer at the end", fmt(e.final_zbuffer)],
+    ["matches the render", String(e.matches_render)],
+  ]));
+  box.append(el("h4", "Pixel history: every triangle whose box covers the pixel, in submission order"));
+  const rows = [];
+  e.triangles.forEach((t, i) => {
+    for (const p of t.pieces) {
+      const test = p.depth_test;
+      const verdict = t.culled ? "culled" : !p.covered ? "-" : test ? (test.passed ? "pass" : "fail") : "drawn";
+      rows.push({
+        cells: [String(t.sequence), `${t.object} ${t.object_name}`, String(t.prim),
+                p.edges.map((x) => fmt(x.value) + (x.inside ? "" : "✗")).join(" "),
+                p.covered ? "inside" : "outside", fmt(p.window_depth),
+                test ? fmt(test.stored) : "", verdict, i === e.winner ? "winner" : ""],
+        className: i === e.winner ? "winner" : verdict === "fail" ? "fail" : "",
+      });
+    }
+  });
+  box.append(table(["#", "object", "prim", "edge values e0 e1 e2", "fill rule", "depth",
+                    "z-buffer before", "depth test", ""], rows));
+  box.append(shadingPanel(e.shading));
+  box.append(el("pre", command));
+}
+
+async function explain(x, y) {
+  state.pixel = [x, y];
+  try {
+    const e = await post("/api/explain", { ...requestBody(), x, y });
+    if (state.pixel[0] !== x || state.pixel[1] !== y) return;
+    $("explain").hidden = false;
+    $("explain-title").textContent = `Pixel ${x}, ${y}`;
+    raycastPanel(e.raycast, e.commands.raycast);
+    rasterPanel(e.raster, e.commands.raster);
+    const winner = e.raster.winner === null || e.raster.winner === undefined ? null : e.raster.triangles[e.raster.winner];
+    state.outline = winner ? winner.vertices.filter((v) => v.window).map((v) => [v.window[0], v.window[1]]) : null;
+    if (state.outline && state.outline.length < 3) state.outline = null;
+    showError("");
+    redrawAll();
+    document.body.dataset.explained = `${x},${y}`;
+  } catch (error) {
+    showError(error.message);
+  }
+}
+
+// ---- start -----------------------------------------------------------------------------
+
+async function start() {
+  const response = await fetch("/api/scenes");
+  state.listing = await response.json();
+  for (const s of state.listing.scenes) $("scene").append(new Option(`${s.id} (${s.label})`, s.id));
+  for (const m of state.listing.mutations)
+    $("mutation").append(new Option(`${m.name} (${m.renderer})`, m.name));
+  buildViews();
+  $("scene").addEventListener("change", () => chooseScene($("scene").value));
+  for (const id of ["shading", "interp", "cull", "size"]) $(id).addEventListener("change", render);
+  $("mutation").addEventListener("change", () => {
+    const m = state.listing.mutations.find((x) => x.name === $("mutation").value);
+    $("mutation-text").textContent = m ? `${m.change}. ${m.lesson}` : "";
+    render();
+  });
+  $("zoom").addEventListener("change", redrawAll);
+  for (const id of ["view-a", "view-b", "wipe"]) $(id).addEventListener("input", drawAB);
+  for (const r of document.querySelectorAll('input[name="ab-mode"]')) r.addEventListener("change", drawAB);
+  $("flip").addEventListener("click", () => {
+    state.flipped = !state.flipped;
+    drawAB();
+  });
+  $("apply-edits").addEventListener("click", () => {
+    state.edits.clear();
+    for (const line of $("edits").value.split("\n").map((l) => l.trim()).filter(Boolean)) {
+      const eq = line.indexOf("=");
+      state.edits.set(eq < 0 ? line : line.slice(0, eq), line);
+    }
+    render();
+  });
+  $("reset").addEventListener("click", () => chooseScene(state.scene.id));
+  chooseScene(state.listing.scenes[0].id);
+}
+
+start();

@@ -1,0 +1,284 @@
+// `rayster serve`'s request handlers, through httplib's client against the real program on a
+// free loopback port: every class of bad request gets its 4xx and the command line's
+// message, scenes are named by listed id only (never a path), the limits hold, a full
+// render pool answers 503 with Retry-After, and the server keeps serving and stops cleanly.
+#include <httplib.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+using nlohmann::json;
+
+namespace {
+
+// The server as a child process: started on port 0 (a free one, printed on its first line),
+// stopped with SIGINT like Ctrl-C.
+class Server {
+ public:
+  explicit Server(const std::vector<std::string>& args) {
+    int out[2];
+    REQUIRE(pipe(out) == 0);
+    pid_ = fork();
+    REQUIRE(pid_ >= 0);
+    if (pid_ == 0) {
+      dup2(out[1], 1);
+      close(out[0]);
+      close(out[1]);
+      std::vector<std::string> words{RAYSTER_BINARY, "serve", "--port", "0", "-q", "--jobs", "2"};
+      words.insert(words.end(), args.begin(), args.end());
+      std::vector<char*> argv;
+      for (std::string& w : words) argv.push_back(w.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    close(out[1]);
+    std::string line;
+    char c = 0;
+    while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
+    out_ = out[0];
+    const auto at = line.find("http://127.0.0.1:");
+    INFO(line);
+    REQUIRE(at != std::string::npos);
+    port_ = std::stoi(line.substr(at + 17));
+  }
+  ~Server() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+    if (out_ >= 0) close(out_);
+  }
+  int port() const { return port_; }
+  pid_t pid() const { return pid_; }
+  // Ctrl-C: the exit status (0 = clean stop).
+  int stop() {
+    kill(pid_, SIGINT);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int out_ = -1;
+  int port_ = 0;
+};
+
+std::string scene(const char* name) {
+  return std::string(RAYSTER_TEST_DIR) + "/../scenes/" + name;
+}
+
+struct Answer {
+  int status = -1;
+  json body;
+  std::string retry_after;
+};
+
+Answer post(int port, const std::string& path, const std::string& body) {
+  httplib::Client client("127.0.0.1", port);
+  client.set_read_timeout(60, 0);
+  const auto r = client.Post(path.c_str(), body, "application/json");
+  Answer a;
+  if (!r) return a;
+  a.status = r->status;
+  a.body = json::parse(r->body, nullptr, false);
+  a.retry_after = r->get_header_value("Retry-After");
+  return a;
+}
+
+Answer post(int port, const std::string& path, const json& body) {
+  return post(port, path, body.dump());
+}
+
+long rss_kib(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string key;
+  long value = 0;
+  while (in >> key)
+    if (key == "VmRSS:" && in >> value) return value;
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("rayster serve answers the page, the scene list, a render and an explanation",
+          "[serve]") {
+  Server server({scene("default.json"), scene("overlap.json")});
+  httplib::Client client("127.0.0.1", server.port());
+  const auto page = client.Get("/");
+  REQUIRE(page);
+  CHECK(page->status == 200);
+  CHECK(page->body.find("<script type=\"module\" src=\"/app.js\">") != std::string::npos);
+  const auto listing = client.Get("/api/scenes");
+  REQUIRE(listing);
+  const json scenes = json::parse(listing->body);
+  REQUIRE(scenes["scenes"].size() == 2);
+  CHECK(scenes["scenes"][0]["id"] == "default");
+  CHECK(scenes["scenes"][1]["id"] == "overlap");
+  CHECK(scenes["mutations"].size() > 3);
+
+  const Answer r = post(server.port(), "/api/render",
+                        json{{"scene", "default"}, {"size", "160x120"}, {"shading", "gouraud"}});
+  REQUIRE(r.status == 200);
+  CHECK(r.body["verdict"] == "agree");
+  CHECK(r.body["width"] == 160);
+  CHECK(r.body["images"]["raycast"].get<std::string>().rfind("data:image/png;base64,", 0) == 0);
+  CHECK(r.body["commands"]["raster"].get<std::string>().find("--shading gouraud --size 160x120") !=
+        std::string::npos);
+
+  const Answer e = post(server.port(), "/api/explain",
+                        json{{"scene", "default"}, {"size", "160x120"}, {"x", 80}, {"y", 60}});
+  REQUIRE(e.status == 200);
+  CHECK(e.body["raycast"]["pixel"] == json::array({80, 60}));
+  CHECK(e.body["raster"]["hit"]["object"] == e.body["raycast"]["render_hit"]["object"]);
+  CHECK(server.stop() == 0);
+}
+
+TEST_CASE("rayster serve refuses each class of bad request with a 4xx and one message", "[serve]") {
+  Server server({scene("default.json")});
+  const int port = server.port();
+  struct Case {
+    std::string path, body;
+    int status;
+    std::string phrase;
+  };
+  const json ok{{"scene", "default"}, {"size", "64x48"}};
+  const std::vector<Case> cases{
+      {"/api/render", "{not json", 400, "the body is not JSON"},
+      {"/api/render", "[1, 2]", 400, "expected a JSON object, got an array"},
+      {"/api/render", json{{"scene", "default"}, {"colour", 1}}.dump(), 400,
+       "unknown field \"colour\""},
+      {"/api/render", json{{"scene", 3}}.dump(), 400, "/scene: expected a string"},
+      {"/api/render", json{{"scene", "default"}, {"shading", "toon"}}.dump(), 400,
+       "--shading: expected flat, gouraud or phong, got \"toon\""},
+      {"/api/render", json{{"scene", "default"}, {"interp", "cubic"}}.dump(), 400, "--interp"},
+      {"/api/render", json{{"scene", "default"}, {"size", "64"}}.dump(), 400,
+       "--size: expected WxH"},
+      {"/api/render", json{{"scene", "default"}, {"mutation", "nope"}}.dump(), 400, "nope"},
+      {"/api/render", json{{"scene", "default"}, {"set", "/camera/near=1"}}.dump(), 400,
+       "/set: expected an array"},
+      {"/api/render", json{{"scene", "default"}, {"set", {"/camera/near=-1"}}}.dump(), 400,
+       "<default scene>: /camera/near: expected a positive number, got -1 (--set "
+       "/camera/near=-1)"},
+      {"/api/render", json{{"scene", "default"}, {"set", {"/lights/7/position=[0,1,0,0]"}}}.dump(),
+       400, "index 7 is out of range"},
+      {"/api/render", json{{"scene", "default"}, {"set", {"camera/near"}}}.dump(), 400,
+       "expected POINTER=VALUE"},
+      {"/api/explain", ok.dump(), 400, "missing field \"x\""},
+      {"/api/explain", json{{"scene", "default"}, {"size", "64x48"}, {"x", 64}, {"y", 0}}.dump(),
+       400, "--explain: pixel 64,0 is outside the 64x48 image"},
+      {"/api/render", json{{"scene", "default"}, {"x", 1}}.dump(), 400, "unknown field \"x\""},
+      {"/api/render", json{{"scene", "nope"}}.dump(), 404, "unknown scene \"nope\""},
+      {"/api/render", json{{"scene", "default"}, {"size", "4000x4000"}}.dump(), 413,
+       "larger than the viewer's limit"},
+      {"/api/render", json{{"scene", "default"}, {"size", "100000x2"}}.dump(), 400,
+       "larger than the limit"},
+      {"/api/render",
+       json{{"scene", "default"}, {"set", std::vector<std::string>(65, "/camera/near=1")}}.dump(),
+       413, "at most 64 edits"},
+      {"/api/render", std::string(70 * 1024, ' '), 413, "larger than the limit (65536 bytes)"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.path << " " << c.body.substr(0, 120));
+    const Answer a = post(port, c.path, c.body);
+    CHECK(a.status == c.status);
+    REQUIRE(a.body.is_object());
+    const std::string message = a.body.value("error", "");
+    INFO(message);
+    CHECK(message.find(c.phrase) != std::string::npos);
+    CHECK(message.find('\n') == std::string::npos);
+  }
+  // Unknown paths and methods are 4xx too, with a JSON body.
+  httplib::Client client("127.0.0.1", port);
+  const auto missing = client.Get("/etc/passwd");
+  REQUIRE(missing);
+  CHECK(missing->status == 404);
+  CHECK(json::parse(missing->body, nullptr, false).contains("error"));
+  const auto get_render = client.Get("/api/render");
+  REQUIRE(get_render);
+  CHECK(get_render->status >= 400);
+  CHECK(get_render->status < 500);
+  // Still serving.
+  CHECK(post(port, "/api/render", ok).status == 200);
+  CHECK(server.stop() == 0);
+}
+
+TEST_CASE("rayster serve names scenes by listed id only, never by a path", "[serve]") {
+  Server server({scene("overlap.json")});
+  const std::string secret = std::string(RAYSTER_TEST_DIR) + "/../scenes/default.json";
+  for (const std::string& id :
+       {std::string("../scenes/default.json"), std::string("../../etc/passwd"), secret,
+        std::string("/etc/passwd"), std::string("%2e%2e%2fscenes%2fdefault.json"),
+        std::string("..%2F..%2Fetc%2Fpasswd"), std::string("overlap.json"),
+        std::string("./overlap"), std::string("overlap/../overlap"), std::string("default")}) {
+    INFO(id);
+    const Answer a = post(server.port(), "/api/render", json{{"scene", id}, {"size", "32x24"}});
+    CHECK(a.status == 404);
+    CHECK(a.body.value("error", "").find("unknown scene") != std::string::npos);
+  }
+  // Path-like URLs reach no file either.
+  httplib::Client client("127.0.0.1", server.port());
+  for (const char* url : {"/../../etc/passwd", "/%2e%2e/%2e%2e/etc/passwd", "/app.js/../../x",
+                          "/scenes/default.json"}) {
+    INFO(url);
+    const auto r = client.Get(url);
+    REQUIRE(r);
+    CHECK((r->status == 404 || r->status == 400));
+  }
+  CHECK(post(server.port(), "/api/render", json{{"scene", "overlap"}, {"size", "32x24"}}).status ==
+        200);
+  CHECK(server.stop() == 0);
+}
+
+TEST_CASE("rayster serve under load: every answer 200 or 503, memory bounded, still serving",
+          "[serve][load]") {
+  Server server({scene("default.json")});
+  const int port = server.port();
+  const json body{{"scene", "default"}, {"size", "160x120"}};
+  const auto hammer = [&](std::chrono::seconds duration, std::atomic<int>& ok,
+                          std::atomic<int>& busy, std::atomic<int>& bad) {
+    std::vector<std::thread> clients;
+    const auto until = std::chrono::steady_clock::now() + duration;
+    for (int i = 0; i < 16; ++i)
+      clients.emplace_back([&, i] {
+        while (std::chrono::steady_clock::now() < until) {
+          const Answer a =
+              i % 4 == 0
+                  ? post(port, "/api/explain",
+                         json{{"scene", "default"}, {"size", "160x120"}, {"x", 80 + i}, {"y", 60}})
+                  : post(port, "/api/render", body);
+          if (a.status == 200 && a.body.is_object() && !a.body.contains("error"))
+            ++ok;
+          else if (a.status == 503 && a.retry_after == "1" && a.body.contains("error"))
+            ++busy;
+          else
+            ++bad;
+        }
+      });
+    for (std::thread& t : clients) t.join();
+  };
+  std::atomic<int> ok{0}, busy{0}, bad{0};
+  hammer(std::chrono::seconds(3), ok, busy, bad);  // warm up: the allocator's pools fill
+  const long warm = rss_kib(server.pid());
+  hammer(std::chrono::seconds(12), ok, busy, bad);
+  const long after = rss_kib(server.pid());
+  INFO("200: " << ok << ", 503: " << busy << ", other: " << bad << "; RSS " << warm << " -> "
+               << after << " KiB");
+  CHECK(bad == 0);
+  CHECK(ok > 16);
+  CHECK(busy > 0);  // 16 clients, 2 render slots: the pool must have refused some
+  CHECK(after < warm + 256 * 1024);
+  CHECK(post(port, "/api/render", body).status == 200);
+  CHECK(server.stop() == 0);
+}
