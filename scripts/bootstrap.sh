@@ -24,6 +24,7 @@ packages=(
   libosmesa6-dev
   python3-matplotlib python3-openimageio python3-jsonschema
   dpkg-dev file
+  libcpp-httplib-dev chromium
 )
 
 install_missing_packages() {
@@ -37,6 +38,22 @@ install_missing_packages() {
   [ "$(id -u)" -eq 0 ] || sudo=(sudo)
   "${sudo[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# The browser tests (tests/browser/, ctest label "browser"): Playwright from the npm registry,
+# pinned by tests/browser/package-lock.json, driving Debian's chromium (never Playwright's own
+# browser download). Debian 12's nodejs (18) and npm are separate packages; an image that
+# already has a Node with npm inside must not get Debian's npm (it conflicts), so they are
+# installed only when there is no npm command.
+install_browser_tests() {
+  if ! command -v npm >/dev/null 2>&1; then
+    packages=(nodejs npm)
+    install_missing_packages
+  fi
+  if [ ! -d tests/browser/node_modules/@playwright/test ]; then
+    echo "== installing the browser tests' npm packages (tests/browser/package-lock.json)"
+    (cd tests/browser && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
+  fi
 }
 
 build() {
@@ -92,6 +109,7 @@ case "$mode" in
     ;;
   test)
     install_missing_packages
+    install_browser_tests
     build
     echo "== running every test"
     ctest --preset "$preset"

@@ -2,13 +2,16 @@
 # command-line tests of the `rayster` program (bad input, exit codes).
 include(Catch)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# test_serve*.cpp talk HTTP to `rayster serve`: their own executable, the only one that needs
+# cpp-httplib's compile flags.
+list(FILTER TEST_SOURCES EXCLUDE REGEX "/test_serve[^/]*\\.cpp$")
 # test_gl_*.cpp drive real OpenGL: built only with OSMesa (RAYSTER_HAVE_GL, docs/gl.md).
 if(NOT RAYSTER_HAVE_GL)
   list(FILTER TEST_SOURCES EXCLUDE REGEX "/test_gl_[^/]*\\.cpp$")
 endif()
 add_executable(rayster_tests ${TEST_SOURCES})
 target_link_libraries(rayster_tests PRIVATE rayster_common rayster_raycast rayster_raster
-                      rayster_compare Catch2::Catch2 PkgConfig::HTTPLIB rayster_warnings)
+                      rayster_compare Catch2::Catch2 rayster_warnings)
 if(RAYSTER_HAVE_GL)
   target_link_libraries(rayster_tests PRIVATE rayster_gl)
 endif()
@@ -17,6 +20,17 @@ target_compile_definitions(rayster_tests PRIVATE
   RAYSTER_BINARY="$<TARGET_FILE:rayster>")
 add_dependencies(rayster_tests rayster)
 catch_discover_tests(rayster_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+file(GLOB SERVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_serve*.cpp)
+add_executable(rayster_serve_tests main.cpp ${SERVE_TEST_SOURCES})
+target_link_libraries(rayster_serve_tests PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json
+                      fmt::fmt PkgConfig::HTTPLIB rayster_warnings)
+target_include_directories(rayster_serve_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rayster_serve_tests PRIVATE
+  RAYSTER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  RAYSTER_BINARY="$<TARGET_FILE:rayster>")
+add_dependencies(rayster_serve_tests rayster)
+catch_discover_tests(rayster_serve_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # Every bad scene in tests/bad_scenes/ is refused by `rayster info` with exit code 2 and a
 # message naming the file; the expected words are in the scene's first line: // expect: ...
@@ -84,3 +98,22 @@ add_test(NAME "scene schema accepts every scene and rejects the bad ones"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_schema.py)
 set_tests_properties("scene schema accepts every scene and rejects the bad ones" PROPERTIES
                      LABELS schema)
+
+# The viewer (`rayster serve`) in a real browser: Debian's chromium driven by Playwright
+# (tests/browser/; scripts/bootstrap.sh installs chromium and runs npm ci). The test starts
+# the server on a free loopback port and stops it; screenshots go to build/*/browser/.
+find_program(RAYSTER_NPX npx)
+find_program(RAYSTER_CHROMIUM chromium)
+if(RAYSTER_NPX AND RAYSTER_CHROMIUM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules/@playwright/test)
+  add_test(NAME "viewer in a real browser (Playwright, chromium)"
+           COMMAND ${CMAKE_COMMAND} -E env RAYSTER_BINARY=$<TARGET_FILE:rayster>
+                   RAYSTER_BROWSER_OUT=${PROJECT_BINARY_DIR}/browser
+                   RAYSTER_CHROMIUM=${RAYSTER_CHROMIUM} PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1
+                   ${RAYSTER_NPX} playwright test
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+  set_tests_properties("viewer in a real browser (Playwright, chromium)" PROPERTIES
+                       LABELS browser TIMEOUT 1200 RUN_SERIAL ON)
+else()
+  message(STATUS "Browser tests: off (needs chromium, npx and tests/browser/node_modules: "
+                 "scripts/bootstrap.sh installs them)")
+endif()

@@ -2,6 +2,7 @@
 // free loopback port: every class of bad request gets its 4xx and the command line's
 // message, scenes are named by listed id only (never a path), the limits hold, a full
 // render pool answers 503 with Retry-After, and the server keeps serving and stops cleanly.
+#include <fmt/core.h>
 #include <httplib.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -11,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -81,6 +83,7 @@ std::string scene(const char* name) {
 
 struct Answer {
   int status = -1;
+  std::string failure;  // the client's error when there is no answer
   json body;
   std::string retry_after;
 };
@@ -90,7 +93,10 @@ Answer post(int port, const std::string& path, const std::string& body) {
   client.set_read_timeout(60, 0);
   const auto r = client.Post(path.c_str(), body, "application/json");
   Answer a;
-  if (!r) return a;
+  if (!r) {
+    a.failure = httplib::to_string(r.error());
+    return a;
+  }
   a.status = r->status;
   a.body = json::parse(r->body, nullptr, false);
   a.retry_after = r->get_header_value("Retry-After");
@@ -169,7 +175,7 @@ TEST_CASE("rayster serve refuses each class of bad request with a 4xx and one me
       {"/api/render", json{{"scene", "default"}, {"set", "/camera/near=1"}}.dump(), 400,
        "/set: expected an array"},
       {"/api/render", json{{"scene", "default"}, {"set", {"/camera/near=-1"}}}.dump(), 400,
-       "<default scene>: /camera/near: expected a positive number, got -1 (--set "
+       "default.json: /camera/near: expected a positive number, got -1 (--set "
        "/camera/near=-1)"},
       {"/api/render", json{{"scene", "default"}, {"set", {"/lights/7/position=[0,1,0,0]"}}}.dump(),
        400, "index 7 is out of range"},
@@ -246,6 +252,8 @@ TEST_CASE("rayster serve under load: every answer 200 or 503, memory bounded, st
   Server server({scene("default.json")});
   const int port = server.port();
   const json body{{"scene", "default"}, {"size", "160x120"}};
+  std::mutex mutex;
+  std::string failures;
   const auto hammer = [&](std::chrono::seconds duration, std::atomic<int>& ok,
                           std::atomic<int>& busy, std::atomic<int>& bad) {
     std::vector<std::thread> clients;
@@ -260,10 +268,17 @@ TEST_CASE("rayster serve under load: every answer 200 or 503, memory bounded, st
                   : post(port, "/api/render", body);
           if (a.status == 200 && a.body.is_object() && !a.body.contains("error"))
             ++ok;
-          else if (a.status == 503 && a.retry_after == "1" && a.body.contains("error"))
+          else if (a.status == 503 && a.retry_after == "1" && a.body.contains("error")) {
             ++busy;
-          else
+            // A real client waits Retry-After; 50 ms keeps the pool full without running
+            // the loopback out of ephemeral ports (a new connection per request).
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          } else {
             ++bad;
+            const std::lock_guard<std::mutex> lock(mutex);
+            failures +=
+                fmt::format("[{} {} {}] ", a.status, a.failure, a.body.dump().substr(0, 100));
+          }
         }
       });
     for (std::thread& t : clients) t.join();
@@ -274,7 +289,7 @@ TEST_CASE("rayster serve under load: every answer 200 or 503, memory bounded, st
   hammer(std::chrono::seconds(12), ok, busy, bad);
   const long after = rss_kib(server.pid());
   INFO("200: " << ok << ", 503: " << busy << ", other: " << bad << "; RSS " << warm << " -> "
-               << after << " KiB");
+               << after << " KiB; " << failures);
   CHECK(bad == 0);
   CHECK(ok > 16);
   CHECK(busy > 0);  // 16 clients, 2 render slots: the pool must have refused some

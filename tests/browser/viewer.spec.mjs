@@ -1,0 +1,129 @@
+// The viewer in a real browser (Debian's chromium): the server is started here on a free
+// loopback port and stopped at the end. Screenshots of each main view go to
+// $RAYSTER_BROWSER_OUT (the build folder under ctest).
+import { test, expect } from "@playwright/test";
+import { spawn, execFileSync } from "node:child_process";
+import path from "node:path";
+import fs from "node:fs";
+
+const rayster = process.env.RAYSTER_BINARY || path.resolve("../../build/release/rayster");
+const out = process.env.RAYSTER_BROWSER_OUT || "test-results";
+const sceneFile = path.resolve(path.dirname(new URL(import.meta.url).pathname), "../../scenes/default.json");
+
+let server, url;
+
+test.beforeAll(async () => {
+  fs.mkdirSync(out, { recursive: true });
+  server = spawn(rayster, ["serve", "--port", "0", "-q", sceneFile, path.dirname(sceneFile) + "/overlap.json"],
+                 { stdio: ["ignore", "pipe", "inherit"] });
+  url = await new Promise((resolve, reject) => {
+    let text = "";
+    server.stdout.on("data", (d) => {
+      text += d;
+      const m = text.match(/http:\/\/127\.0\.0\.1:\d+\//);
+      if (m) resolve(m[0]);
+    });
+    server.on("exit", (code) => reject(new Error(`rayster serve exited with ${code}`)));
+  });
+});
+
+test.afterAll(async () => {
+  if (!server) return;
+  const stopped = new Promise((resolve) => server.on("exit", (code) => resolve(code)));
+  server.kill("SIGINT");  // Ctrl-C
+  expect(await stopped).toBe(0);
+});
+
+async function rendered(page, after) {
+  await page.waitForFunction((n) => Number(document.body.dataset.rendered || 0) > n && !document.body.dataset.busy, after);
+  return page.evaluate(() => Number(document.body.dataset.rendered));
+}
+
+function cli(args) {
+  return JSON.parse(execFileSync(rayster, args, { encoding: "utf8" }));
+}
+
+test("load, pick a scene, click a pixel: both panels agree with --explain --json", async ({ page }) => {
+  await page.goto(url);
+  let n = await rendered(page, 0);
+  await expect(page.locator("#verdict")).toHaveText("the renderers agree");
+  await page.screenshot({ path: `${out}/viewer-images.png`, fullPage: false });
+
+  await page.selectOption("#scene", "overlap");
+  n = await rendered(page, n);
+  await page.selectOption("#scene", "default");
+  n = await rendered(page, n);
+
+  // Click pixel (320, 240) of the ray caster's image at zoom 1.
+  const canvas = page.locator('canvas[data-view="raycast"]');
+  const box = await canvas.boundingBox();
+  await canvas.click({ position: { x: 320.5 * (box.width / 640), y: 240.5 * (box.height / 480) } });
+  await page.waitForFunction(() => document.body.dataset.explained);
+  // The pixel the page explains (a click lands within a pixel of where it is aimed).
+  const at = await page.evaluate(() => document.body.dataset.explained);
+  const [x, y] = at.split(",").map(Number);
+  expect(Math.abs(x - 320) + Math.abs(y - 240)).toBeLessThanOrEqual(2);
+  await expect(page.locator("#explain-title")).toHaveText(`Pixel ${x}, ${y}`);
+  const field = (panel, name) => page.locator(`#panel-${panel} dd[data-field="${name}"]`).textContent();
+  const a = cli(["raycast", sceneFile, "--robust", "--explain", at, "--json"]);
+  const b = cli(["raster", sceneFile, "--explain", at, "--json"]);
+  const nearest = a.crossings[a.nearest];
+  expect(await field("raycast", "object")).toBe(String(nearest.object));
+  expect(await field("raycast", "prim")).toBe(String(nearest.prim));
+  expect(await field("raster", "object")).toBe(String(b.hit.object));
+  expect(await field("raster", "prim")).toBe(String(b.hit.prim));
+  expect(await field("raycast", "object")).toBe(await field("raster", "object"));
+  expect(await field("raycast", "prim")).toBe(await field("raster", "prim"));
+  const short = (x) => Number(x.toPrecision(6)).toString();
+  expect(await field("raycast", "depth")).toBe(short(nearest.t));
+  expect(await field("raster", "depth")).toBe(short(b.hit.depth));
+  expect(await field("raycast", "color8")).toBe(`(${a.shading.color8.join(", ")})`);
+  expect(await field("raster", "color8")).toBe(`(${b.shading.color8.join(", ")})`);
+  // Every crossing of the ray is a row, the nearest marked.
+  await expect(page.locator("#panel-raycast tr.nearest")).toHaveCount(1);
+  await expect(page.locator("#panel-raycast table").first().locator("tr")).toHaveCount(a.crossings.length + 1);
+  await page.locator("#explain").screenshot({ path: `${out}/viewer-explain.png` });
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path: `${out}/viewer-clicked.png` });
+});
+
+test("changing the shading changes the image", async ({ page }) => {
+  await page.goto(url);
+  let n = await rendered(page, 0);
+  const pixels = () => page.evaluate(() => {
+    const c = document.querySelector('canvas[data-view="raster"]');
+    return Array.from(c.getContext("2d").getImageData(0, 0, c.width, c.height).data);
+  });
+  const phong = await pixels();
+  await page.selectOption("#shading", "flat");
+  n = await rendered(page, n);
+  const flat = await pixels();
+  expect(flat.length).toBe(phong.length);
+  let differing = 0;
+  for (let i = 0; i < flat.length; i += 4) if (flat[i] !== phong[i] || flat[i + 1] !== phong[i + 1]) ++differing;
+  expect(differing).toBeGreaterThan(1000);
+  await expect(page.locator("#commands")).toContainText("rayster raster");
+  await expect(page.locator("#commands")).toContainText("--shading flat");
+  // A/B wipe between the ray caster and the classes map.
+  await page.selectOption("#view-b", "classes");
+  await page.locator(".ab").screenshot({ path: `${out}/viewer-ab.png` });
+});
+
+test("a bad override shows the loader's message; a good one shows as a command line", async ({ page }) => {
+  await page.goto(url);
+  let n = await rendered(page, 0);
+  await page.fill("#edits", "/camera/near=-1");
+  await page.click("#apply-edits");
+  await expect(page.locator("#error")).toHaveText(
+    "/work/wt/i16/scenes/default.json: /camera/near: expected a positive number, got -1 (--set /camera/near=-1)".replace("/work/wt/i16/scenes/default.json", sceneFile));
+  await page.screenshot({ path: `${out}/viewer-error.png` });
+  await page.fill("#edits", "");
+  await page.click("#apply-edits");
+  n = await rendered(page, n);
+  const near = page.locator('input[data-pointer="/camera/fovy"]');
+  await near.fill("25");
+  await near.dispatchEvent("change");
+  n = await rendered(page, n);
+  await expect(page.locator("#error")).toBeHidden();
+  await expect(page.locator("#commands")).toContainText("--set '/camera/fovy=25'");
+});
