@@ -11,6 +11,6 @@ export default defineConfig({
   outputDir: process.env.RAYSTER_BROWSER_OUT || "test-results",
   use: {
     launchOptions: { executablePath: process.env.RAYSTER_CHROMIUM || "/usr/bin/chromium" },
-    viewport: { width: 1600, height: 1100 },
+    viewport: { width: 1920, height: 1100 },
   },
 });
