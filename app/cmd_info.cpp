@@ -23,6 +23,7 @@
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/image_io.h"
+#include "common/ray_loader.h"
 #include "common/scene_loader.h"
 #include "common/scene_overrides.h"
 #include "raster/viewport.h"
@@ -202,7 +203,8 @@ void add_info_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd =
       app.add_subcommand("info", "Print what a scene contains: objects, lights, materials, camera");
-  cmd->add_option("scene", args->scene_path, "Scene file (JSON); default: the built-in scene");
+  cmd->add_option("scene", args->scene_path,
+                  "Scene file (JSON or .ray); default: the built-in scene");
   cmd->add_option("--size", args->size, "Image size WxH, overriding the scene's");
   cmd->add_option("--vertex", args->vertex,
                   "OBJECT:INDEX: follow one vertex (object name or objectID, mesh vertex index) "
@@ -226,6 +228,7 @@ void add_info_command(CLI::App& app) {
     if (!vertex && args->geometry.empty()) {
       fmt::print("{}", to_string(scene));
       fmt::print("{}", to_string(Camera(scene.camera, scene.image.width, scene.image.height)));
+      if (scene.ray_import) fmt::print("{}", scene.ray_import->to_string());  // a .ray scene
       return;
     }
     const Frame frame = make_frame(scene, RenderOptions{});

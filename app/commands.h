@@ -25,5 +25,9 @@ void add_gl_command(CLI::App& app);
 void add_bench_gl_command(CLI::App& bench);
 // `rayster serve`: the classroom viewer (app/cmd_serve.cpp, docs/viewer.md).
 void add_serve_command(CLI::App& app);
+// `rayster convert SCENE.ray -o SCENE.json` (cmd_convert.cpp).
+void add_convert_command(CLI::App& app);
+// --ray-dialect auto|g1|g2-uw|g2-ut on every (sub)command already added (cmd_convert.cpp).
+void add_ray_dialect_option(CLI::App& app);
 
 }  // namespace rayster::app

@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   add_gl_command(app);
   add_bench_gl_command(*bench);
 #endif
+  add_convert_command(app);
+  add_ray_dialect_option(app);  // last: every command that reads a scene reads .ray files too
 
   if (argc == 1) {  // a bare `rayster`: show what it can do
     fmt::print("{}", app.help());

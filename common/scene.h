@@ -2,6 +2,7 @@
 // scene_loader.h fills it from a JSON file (docs/scene-format.md).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,8 @@ struct Object {
   std::string source;  // where the mesh came from: "sphere slices=32 ..." or the OBJ path
 };
 
+struct RayImport;  // ray_loader.h
+
 struct Scene {
   std::string path;  // the scene file ("" for the built-in default scene)
   ImageSettings image;
@@ -49,6 +52,8 @@ struct Scene {
   std::vector<Material> materials;    // index 0 is always present (the default material)
   std::vector<Object> objects;        // objectID = index here
   std::vector<std::string> warnings;  // what was read but is not drawn as written (OBJ, MTL)
+  // Read from a .ray file: the dialect chosen and what the model approximates (else null).
+  std::shared_ptr<const RayImport> ray_import;
 
   std::size_t triangle_count() const;
 };

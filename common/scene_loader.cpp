@@ -29,6 +29,7 @@
 #include "common/error.h"
 #include "common/input_file.h"
 #include "common/obj_loader.h"
+#include "common/ray_loader.h"
 #include "common/scene_numbers.h"
 #include "common/texture.h"
 
@@ -884,12 +885,16 @@ class SceneReader {
 }  // namespace
 
 Scene parse_scene(const std::string& json_text, const std::string& path) {
+  if (is_ray_scene(path, json_text))  // a Trace-project .ray file (docs/ray-format.md)
+    return parse_ray_scene(json_text, path, ray_import_defaults());
   const json document = parse_json(json_text, path);
   return SceneReader(path).read(Node(document, "", path));
 }
 
 Scene load_scene(const std::string& path) {
-  return parse_scene(read_regular_file(path, "file", kMaxSceneFileBytes), path);
+  Scene scene = parse_scene(read_regular_file(path, "file", kMaxSceneFileBytes), path);
+  if (scene.ray_import) fmt::print(stderr, "{}", scene.ray_import->warning_lines(path));
+  return scene;
 }
 
 Scene default_scene() {

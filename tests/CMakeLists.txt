@@ -34,7 +34,8 @@ catch_discover_tests(rayster_serve_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINAR
 
 # Every bad scene in tests/bad_scenes/ is refused by `rayster info` with exit code 2 and a
 # message naming the file; the expected words are in the scene's first line: // expect: ...
-file(GLOB BAD_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes/*.json)
+file(GLOB BAD_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes/*.json
+     ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes/*.ray)
 foreach(scene ${BAD_SCENES})
   get_filename_component(name ${scene} NAME_WE)
   add_test(NAME "bad scene ${name} is refused with exit 2"

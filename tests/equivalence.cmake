@@ -1,7 +1,7 @@
 # equivalence.cmake: the equivalence suite, included from tests/CMakeLists.txt
 # (docs/compare.md, "The equivalence suite"):
 #
-#   equivalence SCENE MODE    every scene in scenes/*.json x {flat, gouraud, phong}, rendered
+#   equivalence SCENE MODE    every scene in scenes/*.json and *.ray x {flat, gouraud, phong}, rendered
 #                             both ways at RAYSTER_EQUIVALENCE_SIZE, must agree: `rayster
 #                             compare` exits 0 (no mismatch, ties only as classified and under
 #                             their fractions, colour difference under its bounds; the numbers
@@ -14,7 +14,8 @@
 # mutations/NAME/report.html.
 set(RAYSTER_EQUIVALENCE_SIZE "320x240" CACHE STRING "Image size of the equivalence tests (WxH)")
 
-file(GLOB RAYSTER_EQUIVALENCE_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
+file(GLOB RAYSTER_EQUIVALENCE_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json
+     ${PROJECT_SOURCE_DIR}/scenes/*.ray)
 # Test scenes that are no showcase but must agree too: the OBJ cases of tests/data/obj (a concave
 # face, a 1000-corner face, UTF-16, two usemtl materials and a texture), all in one scene.
 list(APPEND RAYSTER_EQUIVALENCE_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/obj_cases.json)
@@ -26,6 +27,17 @@ foreach(scene ${RAYSTER_EQUIVALENCE_SCENES})
                      --out ${CMAKE_CURRENT_BINARY_DIR}/equivalence/${name}-${mode})
     set_tests_properties("equivalence ${name} ${mode}" PROPERTIES LABELS "equivalence")
   endforeach()
+endforeach()
+
+# The .ray test scenes (tests/ray/, docs/ray-format.md), every construct of the format: in
+# Phong only, the mode that interpolates the most (scenes/*.ray above get all three).
+file(GLOB RAYSTER_EQUIVALENCE_RAY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ray/*.ray)
+foreach(scene ${RAYSTER_EQUIVALENCE_RAY_TESTS})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME "equivalence ray/${name} phong"
+           COMMAND rayster compare ${scene} --shading phong --size ${RAYSTER_EQUIVALENCE_SIZE}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/equivalence/ray-${name}-phong)
+  set_tests_properties("equivalence ray/${name} phong" PROPERTIES LABELS "equivalence")
 endforeach()
 
 # The mutation catalogue, by name (compare/mutations.h; `rayster compare --list-mutations`).
