@@ -282,9 +282,10 @@ TEST_CASE("ray: polymesh faces fanned, degenerate ones dropped, per-vertex data"
   CHECK(lists(s, "per-vertex materials", "pentagon"));
 
   const Object& flat = object(s, "flat");  // no normals: face normals, unshared vertices
-  CHECK(flat.mesh.triangle_count() == 2);
-  CHECK(flat.mesh.vertex_count() == 6);
-  check_vec(world(flat, flat.mesh.positions[2]), vec3(2, 2, -1));
+  CHECK(flat.mesh.triangle_count() == 1);
+  CHECK(flat.mesh.vertex_count() == 3);
+  check_vec(world(flat, flat.mesh.positions[2]), vec3(0, 8, -1));
+  for (const vec3& n : flat.mesh.normals) CHECK(n == vec3(0, 0, 1));
 }
 
 TEST_CASE("ray: a .ray file is recognised by its first token, whatever its name") {
