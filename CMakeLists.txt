@@ -1,5 +1,5 @@
 # Rayster: ray casting and z-buffer rasterization, side by side.
-# One build: four libraries that follow DESIGN.md's folders, one `rayster` program, the tests.
+# One build: four libraries (common, raycast, raster, compare), one `rayster` program, the tests.
 cmake_minimum_required(VERSION 3.25)
 project(Rayster VERSION 0.1.0 LANGUAGES CXX)
 

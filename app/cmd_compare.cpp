@@ -8,7 +8,7 @@
 //       the per-term maps need the hits it keeps.
 //   rayster compare A.exr B.exr --out DIR [--scene SCENE] [--shading ...]
 //       file mode: compares two AOV files made earlier (by either renderer, or anything that
-//       writes DESIGN.md's channels); --scene lets the tie classes be checked against the
+//       writes docs/conventions.md's channels); --scene lets the tie classes be checked against the
 //       scene's triangles (without it they follow the image-based rules).
 //   rayster compare [SCENE] --against IMAGE [--as raster|raycast] [--out DIR] [--shading ...]
 //                   [--size WxH] [--cull none|back]

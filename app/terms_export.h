@@ -1,5 +1,5 @@
 // terms_export.h: `--terms OUT.exr` of `rayster raycast` and `rayster raster`: the image split
-// into the terms of the OpenGL lighting equation (seed: "Shading in OpenGL"; DESIGN.md,
+// into the terms of the OpenGL lighting equation (seed: "Shading in OpenGL"; docs/conventions.md,
 // "Shading"), one RGB layer per term, for lecture 10's decomposition figures.
 //
 //   emission | global_ambient | light<i>_ambient | light<i>_diffuse | light<i>_specular | texture

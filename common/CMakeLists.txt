@@ -1,4 +1,4 @@
-# common/: everything both renderers share (DESIGN.md, "The one idea the architecture must show").
+# common/: everything both renderers share (docs/conventions.md, "The hand-over").
 file(GLOB RAYSTER_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 
 # The built-in default scene: scenes/default.json compiled into the program.

@@ -33,7 +33,7 @@ std::string printable(const std::string& text, std::size_t max_chars);
 // gets twice as many); a longer one is cut with an ellipsis.
 inline constexpr std::size_t kMaxMessagePart = 160;
 
-// Exit code for bad input (DESIGN.md / the issues: "one message, exit 2").
+// Exit code for bad input: one message, exit 2 (README.md, "Using it").
 inline constexpr int kExitBadInput = 2;
 
 }  // namespace rayster

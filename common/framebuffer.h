@@ -1,4 +1,5 @@
-// framebuffer.h: the per-pixel outputs of a render, DESIGN.md's AOVs, as structure-of-arrays.
+// framebuffer.h: the per-pixel outputs of a render, docs/conventions.md's AOVs, as
+// structure-of-arrays.
 //
 //   colour R G B A    clamped to [0, 1]; background: the scene's background colour, alpha 0
 //   Z                 eye depth; background +infinity

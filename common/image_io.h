@@ -13,7 +13,7 @@
 
 namespace rayster {
 
-// round(clamp(c) * 255), as a fixed-function framebuffer stores a colour (DESIGN.md).
+// round(clamp(c) * 255), as a fixed-function framebuffer stores a colour (docs/conventions.md).
 std::uint8_t to_8bit(float c);
 
 // The colour as an 8-bit RGB PNG.

@@ -1,12 +1,13 @@
-// lighting.cpp: the OpenGL lighting model (seed: "Shading in OpenGL"; DESIGN.md, "Shading"):
+// lighting.cpp: the OpenGL lighting model (seed: "Shading in OpenGL"; docs/conventions.md,
+// "Shading"):
 //
 //   I = k_e + k_a I_La
 //     + sum_j 1/(a_j + b_j r_j + c_j r_j^2) * spot_j
 //             * [ k_a I_La,j + B_j { k_d I_Ld,j (N.L_j) + k_s I_Ls,j (N.H_j)_+^n_s } ]
 //
-// In DESIGN.md's names: k_e = e_m, k_a = a_m, k_d = d_m, k_s = s_m (the specular colour),
-// n_s = the exponent (DESIGN.md's other s_m, GL_SHININESS), I_La = A_global, I_La,j = a_i,
-// I_Ld,j = d_i, I_Ls,j = s_i, L_j = VP, H_j = h, B_j = f_i, spot_j = spot_i.
+// In docs/conventions.md's names: k_e = e_m, k_a = a_m, k_d = d_m, k_s = s_m (the specular colour),
+// n_s = the exponent (docs/conventions.md's other s_m, GL_SHININESS), I_La = A_global, I_La,j =
+// a_i, I_Ld,j = d_i, I_Ls,j = s_i, L_j = VP, H_j = h, B_j = f_i, spot_j = spot_i.
 //
 // One light's share is written once, in lighting_equation.h; light_fragment() adds them up for
 // one point. shade_opengl() and lighting_terms() (--explain, decomposition maps) differ only in

@@ -1,5 +1,5 @@
-// lighting.h: the OpenGL lighting model, exactly as DESIGN.md writes it (seed: "Shading in
-// OpenGL"):
+// lighting.h: the OpenGL lighting model, exactly as docs/conventions.md writes it (seed: "Shading
+// in OpenGL"):
 //
 //   color = e_m + a_m * A_global
 //         + sum_i att_i * spot_i * ( a_m * a_i

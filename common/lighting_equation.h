@@ -1,5 +1,5 @@
-// lighting_equation.h: one light's share of DESIGN.md's lighting equation at one point, inline
-// (lighting.h has the whole equation and what it means). Two callers run these lines:
+// lighting_equation.h: one light's share of docs/conventions.md's lighting equation at one point,
+// inline (lighting.h has the whole equation and what it means). Two callers run these lines:
 //
 //   lighting.cpp        one fragment at a time, every term kept (--explain, decomposition maps)
 //   lighting_batch.cpp  a batch of fragments in structure-of-arrays form, one light at a time;
@@ -23,7 +23,7 @@ extern "C" float log2f(float) noexcept __attribute__((__simd__("notinbranch")));
 
 namespace rayster::lighting {
 
-// x^e for x >= 0, with 0^0 = 1 stated rather than left to the maths library. DESIGN.md:
+// x^e for x >= 0, with 0^0 = 1 stated rather than left to the maths library. docs/conventions.md:
 // "max(n.h, 0)^s_m with s_m = 0 is 1": with shininess 0 the highlight is f_i * s_m * s_i over
 // the whole lit side, and a spot exponent of 0 gives a uniform cone.
 //
@@ -192,7 +192,8 @@ inline float spot_factor(const EyeLight& light, LightKind kind, float c, float c
 //   att_i * spot_i * ( a_m a_i + max(n.VP, 0) d_m d_i + f_i max(n.h, 0)^s_m s_m s_i )
 inline LightTerms combine_terms(const MaterialTerms& m, const EyeLight& light,
                                 const LightGeometry& g, float spot, float highlight) {
-  // B_j (DESIGN.md's f_i): 1 on the side of the surface facing the light, else no highlight.
+  // B_j (docs/conventions.md's f_i): 1 on the side of the surface facing the light, else no
+  // highlight.
   const float B = g.n_dot_vp > 0.0f ? 1.0f : 0.0f;
   const float scale = g.att * spot;
   LightTerms t;

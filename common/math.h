@@ -1,7 +1,7 @@
 // math.h: the vector types every Rayster file speaks in (GLM, as OpenGL does).
 //
 // GLM does not tell a point from a vector or one space from another, so names carry the
-// space: p_world, p_eye, p_clip, p_ndc, p_window, n_eye (see DESIGN.md, "Coordinates").
+// space: p_world, p_eye, p_clip, p_ndc, p_window, n_eye (see docs/conventions.md, "Coordinates").
 #pragma once
 
 #include <glm/glm.hpp>

@@ -36,9 +36,12 @@ constexpr const char* kTooLargeOrSmall =
 
 std::optional<std::string> camera_problem(const CameraSettings& settings, int width, int height) {
   const Camera camera(settings, width, height);
-  if (!finite(camera.view()))
-    return fmt::format("the view matrix (from eye, center and up) is not finite: {}",
-                       kTooLargeOrSmall);
+  // The view matrix is a rotation and a translation: a squared length that overflows or
+  // underflows inside glm::lookAt leaves zero rows instead (determinant 0).
+  if (!finite(camera.view()) || !(std::abs(glm::determinant(mat3(camera.view())) - 1.0f) < 1e-3f))
+    return fmt::format(
+        "the view matrix (from eye, center and up) is not finite or not a rotation: {}",
+        kTooLargeOrSmall);
   if (!finite(camera.projection()))
     return fmt::format("the projection matrix (from fovy, near and far) is not finite: {}",
                        kTooLargeOrSmall);

@@ -63,7 +63,8 @@ struct FragmentOut {
 
 // The fixed-function transform every vertex shader starts with: v_e, n_e and gl_Position.
 VertexOut transform_vertex(const VertexIn& in, const Uniforms& u);
-// Facing (DESIGN.md): front when dot((v1 - v0) x (v2 - v0), P_eye) < 0, P_eye = v0 in eye space.
+// Facing (docs/conventions.md): front when dot((v1 - v0) x (v2 - v0), P_eye) < 0, P_eye = v0 in eye
+// space.
 bool is_front_facing(vec3 p0_eye, vec3 p1_eye, vec3 p2_eye);
 // The triangle stage of programs that need only the facing (Gouraud, Phong).
 TriangleOut facing_only(const Varyings& a, const Varyings& b, const Varyings& c);

@@ -1,6 +1,6 @@
 // classify.h: per pixel, from the two AOV sets (objectID, primID, Z), which class the
-// difference between the renderers falls in (DESIGN.md, "Comparing the two"; the rules, in
-// order, are in docs/compare.md, "Classes"):
+// difference between the renderers falls in (docs/conventions.md, "Comparing the two"; the rules,
+// in order, are in docs/compare.md, "Classes"):
 //
 //   agree           the same triangle at the same depth, or background in both
 //   edge tie        two triangles of one object that share an edge or a vertex, at equal
@@ -10,7 +10,7 @@
 //   silhouette tie  the outline of the nearer surface passes through the pixel centre (within
 //                   a tolerance of an outline edge of the hit triangle, or of the near or far
 //                   plane that cuts it): one image has that surface, the other what lies
-//                   behind it, background (DESIGN.md's case) or another surface. An edge
+//                   behind it, background (docs/conventions.md's case) or another surface. An edge
 //                   inside the surface is no outline: seeing past it is a crack (mismatch)
 //   shading tie     the same triangle at the same point (within a tolerance, in pixels) but a
 //                   colour over the bound: the point sits on a discontinuity of the shading (a

@@ -1,4 +1,5 @@
-// terms.h: the colour difference split by lighting term and by light (DESIGN.md, "Shading"):
+// terms.h: the colour difference split by lighting term and by light (docs/conventions.md,
+// "Shading"):
 //
 //   emission e_m | global ambient a_m * A_global | per light i: ambient, diffuse, specular
 //   (each already times att_i * spot_i) | texture: the texel GL_MODULATE multiplies by

@@ -53,7 +53,7 @@ void load_lights(const LightModel& model, std::span<const Light> lights, const m
   glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
   // GL_SINGLE_COLOR (the default): the specular term is added before GL_MODULATE, as in
-  // DESIGN.md's equation.
+  // docs/conventions.md's equation.
   glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
   glMatrixMode(GL_MODELVIEW);
   for (int i = 0; i < max_lights; ++i) glDisable(GLenum(GL_LIGHT0 + i));

@@ -16,13 +16,14 @@ namespace rayster::gl {
 // clip y negated, glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE) and glFrontFace(GL_CW).
 // The two flips cancel in the image, but make llvmpipe's fill rule top-left in image
 // coordinates (its native rule keeps left and bottom edges) and keep GL's depth range; the
-// winding seen by GL flips once, hence GL_CW for DESIGN.md's counter-clockwise front faces.
+// winding seen by GL flips once, hence GL_CW for docs/conventions.md's counter-clockwise front
+// faces.
 void load_camera(const Camera& camera);
 
 // glLightModel (ambient, local viewer, two side) and glLight for every light: position and
 // spot direction given with the view matrix loaded (frame "world") or identity (frame
-// "eye"), exactly as DESIGN.md says a scene's light is meant. Directional lights get cutoff
-// 180: OpenGL applies the spot cone to them, the seed (and DESIGN.md) do not; with
+// "eye"), exactly as docs/conventions.md says a scene's light is meant. Directional lights get
+// cutoff 180: OpenGL applies the spot cone to them, the seed (and docs/conventions.md) do not; with
 // `spot_on_directional` they keep the scene's cutoff, so GL does what real OpenGL code would
 // (`rayster gl --spot-on-directional`, lecture 10).
 // Leaves GL_MODELVIEW current. Throws InputError naming `scene_path` when there are more

@@ -26,8 +26,8 @@ GLuint upload(GLenum target, const void* data, std::size_t bytes) {
   return b;
 }
 
-// The face normal in object space, pointing as DESIGN.md's flat shading's does in eye space:
-// n_eye = normalize((v1 - v0) x (v2 - v0)) from the eye-space vertices. GL turns a normal
+// The face normal in object space, pointing as docs/conventions.md's flat shading's does in eye
+// space: n_eye = normalize((v1 - v0) x (v2 - v0)) from the eye-space vertices. GL turns a normal
 // into eye space with the inverse transpose of the model-view's 3x3 (M) and renormalizes
 // (GL_NORMALIZE), so hand it M^T n_eye: (M^-T)(M^T n_eye) = n_eye.
 vec3 face_normal_object(const ShadedObject& o, const uvec3& t) {

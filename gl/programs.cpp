@@ -22,7 +22,7 @@ void main() {
 }
 )";
 
-// DESIGN.md, "Shading: the OpenGL lighting model, exactly", term by term as
+// docs/conventions.md, "Shading: the OpenGL lighting model, exactly", term by term as
 // common/lighting.cpp's light_fragment: directional lights ignore attenuation and spot; x^0 is
 // 1 (GLSL leaves pow(0, 0) undefined); the half vector of VP = -V is 0; f_i = (n.VP > 0).
 const char* const kPhongFragment = R"(#version 120

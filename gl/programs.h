@@ -5,8 +5,8 @@
 //
 //   phong    the seed's "Programmable pipeline: Phong-interpolated normals!": the vertex shader
 //            passes n_e and v_e as varyings, the fragment shader normalizes n_e and evaluates
-//            DESIGN.md's lighting equation (the same one common/lighting.cpp writes), clamps,
-//            then GL_MODULATE by the texture
+//            docs/conventions.md's lighting equation (the same one common/lighting.cpp writes),
+//            clamps, then GL_MODULATE by the texture
 //   normals  the N AOV: the interpolated eye-space normal, renormalized, negated on a back
 //            face under two_side (as common's gouraud/phong fragment shaders write it)
 #pragma once

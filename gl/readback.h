@@ -1,6 +1,6 @@
 // readback.h: GL's buffers into common's Framebuffer. GL's rows start at the bottom
-// (window y up); the Framebuffer's at the top (DESIGN.md image coordinates), so row r of GL
-// is image row height - 1 - r.
+// (window y up); the Framebuffer's at the top (docs/conventions.md image coordinates), so row r of
+// GL is image row height - 1 - r.
 #pragma once
 
 #include <cstdint>

@@ -4,7 +4,7 @@
 // The colour pass is OpenGL's own pipeline, driven only by the scene's fields: the camera's
 // matrices (glLoadMatrix), glLight / glMaterial / glLightModel (fixed_function.h),
 // GL_LIGHTING + GL_NORMALIZE with GL_SMOOTH (gouraud) or GL_FLAT (flat), or a GLSL program
-// with DESIGN.md's equation (phong); depth test GL_LESS against a buffer cleared to 1;
+// with docs/conventions.md's equation (phong); depth test GL_LESS against a buffer cleared to 1;
 // textures with GL_MODULATE. The other AOVs are read back from GL as well:
 //
 //   R G B A     the colour pass (a float colour buffer: GL's values, clamped, not rounded)

@@ -1,7 +1,7 @@
 // textures.h: a common Texture as a GL texture object, texel for texel: RGBA32F (the float
 // values common samples, no 8-bit rounding), rows bottom first (t = 0 is the bottom row in
 // both), GL_REPEAT, GL_NEAREST or GL_LINEAR without mipmaps (common has no mipmaps), and
-// GL_MODULATE, DESIGN.md's "Textures modulate the lit colour".
+// GL_MODULATE, docs/conventions.md's "Textures modulate the lit colour".
 #pragma once
 
 #include <map>

@@ -1,5 +1,5 @@
 // clip.h: stage 3, clipping in homogeneous clip space, before the perspective divide
-// (DESIGN.md "Coordinates and camera"; the GL spec's "primitive clipping").
+// (docs/conventions.md "Coordinates and camera"; the GL spec's "primitive clipping").
 //
 // Why before the divide: a point behind the eye has w < 0, and dividing by it would fold it
 // onto the wrong side of the image; the warp of space is only defined in front of the eye.

@@ -40,7 +40,7 @@ struct RasterOptions {
   // The fast path's bin tiles: side x side pixels, a multiple of 8 up to 128 (kBinTileSize).
   // No pixel depends on it (tests/test_raster_reference.cpp); only the speed does.
   int bin_size = 128;
-  Order order;                  // --order
+  Order order;  // --order
 };
 
 std::string to_string(FillRule rule);       // "top-left", "inclusive"

@@ -23,9 +23,9 @@ void record_error(void*, RTCError code, const char* message) {
     g_error = fmt::format("Embree error {}: {}", int(code), message ? message : "");
 }
 
-// Back-face culling (DESIGN.md: "Back-face culling, when asked for, drops the back faces so
-// defined"): Embree proposes a hit, we reject it when the shared vertex stage found the
-// triangle back-facing. Works for any packet size N.
+// Back-face culling (docs/conventions.md: "Back-face culling, when asked for, drops the back faces
+// so defined"): Embree proposes a hit, we reject it when the shared vertex stage found the triangle
+// back-facing. Works for any packet size N.
 void cull_back_faces(const RTCFilterFunctionNArguments* args) {
   const auto* object = static_cast<const ShadedObject*>(args->geometryUserPtr);
   for (unsigned i = 0; i < args->N; ++i) {

@@ -30,6 +30,20 @@ NOT_SCHEMA = {
     "empty_mesh": "a file's content",
     "missing_texture": "a file that does not exist",
     "unreadable_texture": "a file's content",
+    # What numbers give once combined (common/scene_numbers.h): matrices, rays, x/w.
+    "camera_eye_huge": "the camera's rays beyond Embree's range (eye, center, fovy together)",
+    "camera_up_huge": "the view matrix made from eye, center and up",
+    "camera_tiny_distance": "the view matrix made from eye and center",
+    "camera_far_overflow": "the projection matrix made from near and far",
+    "transform_overflow": "the product of a transform's entries",
+    "transform_rotate_axis_huge": "the rotation matrix made from an axis",
+    "transform_vertex_far": "the mesh's vertices through the transform",
+    "light_w_tiny": "x/w, y/w, z/w of a light's position",
+    "light_color_huge": "a colour bound the schema does not repeat (the loader's +-1e6)",
+    "material_color_huge": "a colour bound the schema does not repeat (the loader's +-1e6)",
+    "light_w_denormal": "denormal numbers (a gap in the number line)",
+    "attenuation_denormal": "denormal numbers (a gap in the number line)",
+    "newline_in_name": "a material name defined elsewhere in the file",
 }
 
 
