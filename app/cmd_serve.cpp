@@ -147,29 +147,12 @@ struct RenderRequest {
   std::optional<ivec2> pixel;  // /api/explain
 };
 
-std::string describe(const json& v) {
-  switch (v.type()) {
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::object:
-      return "an object";
-    case json::value_t::boolean:
-      return "true/false";
-    case json::value_t::null:
-      return "null";
-    default:
-      return "a number";
-  }
-}
-
 std::string string_field(const json& body, const char* key, const std::string& fallback) {
   const auto it = body.find(key);
   if (it == body.end()) return fallback;
   if (!it->is_string())
     throw HttpError{400,
-                    fmt::format("request: /{}: expected a string, got {}", key, describe(*it))};
+                    fmt::format("request: /{}: expected a string, got {}", key, json_kind(*it))};
   return it->get<std::string>();
 }
 
@@ -196,7 +179,7 @@ RenderRequest parse_request(const std::string& text, const std::vector<SceneEntr
                              (colon == std::string::npos ? what : what.substr(colon + 2))};
   }
   if (!body.is_object())
-    throw HttpError{400, "request: expected a JSON object, got " + describe(body)};
+    throw HttpError{400, "request: expected a JSON object, got " + json_kind(body)};
   static const std::vector<std::string> known{"scene",    "shading", "interp", "cull", "size",
                                               "mutation", "set",     "x",      "y"};
   for (const auto& item : body.items())

@@ -16,24 +16,6 @@ using nlohmann::json;
 
 namespace {
 
-// A value's kind in the loader's words.
-std::string kind_of(const json& v) {
-  switch (v.type()) {
-    case json::value_t::object:
-      return "an object";
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::boolean:
-      return "true/false";
-    case json::value_t::null:
-      return "null";
-    default:
-      return "a number";
-  }
-}
-
 // The pointer's reference tokens, unescaped (RFC 6901: "~1" -> "/", "~0" -> "~").
 std::vector<std::string> tokens_of(const json::json_pointer& p) {
   std::vector<std::string> tokens;
@@ -110,7 +92,7 @@ void apply_one(json& document, const SceneOverride& o, const std::string& file) 
     } else {
       throw InputError(
           file, o.pointer,
-          fmt::format("{} is {}, not an object or array{}", place, kind_of(*node), from));
+          fmt::format("{} is {}, not an object or array{}", place, json_kind(*node), from));
     }
     place = here;
   }
@@ -173,6 +155,23 @@ std::string shell_quote(const std::string& s) {
 }
 
 }  // namespace
+
+std::string json_kind(const json& v) {
+  switch (v.type()) {
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::boolean:
+      return "true/false";
+    case json::value_t::null:
+      return "null";
+    default:
+      return "a number";
+  }
+}
 
 SceneOverride parse_override(const std::string& text) {
   if (text.size() > kMaxOverrideLength)

@@ -16,6 +16,10 @@
 
 namespace rayster {
 
+// A JSON value's kind as messages name it: "an object", "an array", "a string", "true/false",
+// "null", "a number" (the --set edits and the viewer's requests).
+std::string json_kind(const nlohmann::json& v);
+
 struct SceneOverride {
   std::string pointer;   // "/camera/near", unescaped as written ("~1" stays "~1")
   nlohmann::json value;  // the parsed VALUE
