@@ -9,8 +9,11 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 add_library(rayster_common STATIC ${RAYSTER_COMMON_SOURCES}
             ${CMAKE_CURRENT_BINARY_DIR}/default_scene_json.cpp)
 target_include_directories(rayster_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(rayster_common PUBLIC GLM_FORCE_XYZW_ONLY RAYSTER_VERSION="${PROJECT_VERSION}"
-                           RAYSTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(rayster_common PUBLIC GLM_FORCE_XYZW_ONLY RAYSTER_VERSION="${PROJECT_VERSION}")
+# Only data_dir.cpp needs the source tree's path; kept off every other file so that two checkouts
+# of the same sources compile to the same objects (ccache shares them).
+set_source_files_properties(data_dir.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "RAYSTER_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(rayster_common
   PUBLIC glm::glm TBB::tbb OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE tinyobjloader::tinyobjloader rayster_warnings)

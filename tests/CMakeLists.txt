@@ -16,6 +16,7 @@ if(RAYSTER_HAVE_GL)
   target_link_libraries(rayster_tests PRIVATE rayster_gl)
 endif()
 target_compile_definitions(rayster_tests PRIVATE
+  RAYSTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RAYSTER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   RAYSTER_BINARY="$<TARGET_FILE:rayster>")
 add_dependencies(rayster_tests rayster)
