@@ -81,20 +81,6 @@ std::string describe(const json& v) {
   }
 }
 
-// A JSON pointer token: "~" and "/" inside a key are written "~0" and "~1" (RFC 6901).
-std::string pointer_token(std::string_view key) {
-  std::string s;
-  for (char c : key) {
-    if (c == '~')
-      s += "~0";
-    else if (c == '/')
-      s += "~1";
-    else
-      s += c;
-  }
-  return s;
-}
-
 // ---------------------------------------------------------------------------------------------
 // Pass 1: syntax errors with line and column, and duplicate keys with their JSON path.
 
@@ -193,7 +179,7 @@ class SyntaxCheck : public nlohmann::json_sax<json> {
   std::string path() const {
     std::string s;
     for (const Level& level : levels_)
-      s += "/" + (level.array ? std::to_string(level.count - 1) : pointer_token(level.key));
+      s += (level.array ? "/" + std::to_string(level.count - 1) : pointer_step(level.key));
     return s;
   }
 
@@ -375,7 +361,7 @@ class Node {
     if (!value_->is_object()) fail("expected an object, got " + describe(*value_));
   }
   Node child(std::string_view key) const {
-    return Node(*value_->find(key), path_ + "/" + pointer_token(key), *file_);
+    return Node(*value_->find(key), path_ + pointer_step(key), *file_);
   }
 
   const json* value_;
@@ -901,6 +887,10 @@ Scene default_scene() {
   Scene scene = parse_scene(default_scene_json(), "<default scene>");
   scene.path = "";  // scene.h: "" names the built-in default scene
   return scene;
+}
+
+std::string pointer_step(std::string_view key) {
+  return (nlohmann::json::json_pointer() / std::string(key)).to_string();
 }
 
 }  // namespace rayster

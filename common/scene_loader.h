@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "common/scene.h"
 
@@ -25,5 +26,9 @@ Scene parse_scene(const std::string& json_text, const std::string& path);
 Scene default_scene();
 // The default scene's JSON text.
 const std::string& default_scene_json();
+
+// One step of a JSON Pointer (RFC 6901) into an object: "/" + key, with "~" and "/" inside the
+// key written "~0" and "~1". Messages name places in a scene with these pointers.
+std::string pointer_step(std::string_view key);
 
 }  // namespace rayster

@@ -35,19 +35,6 @@ bool parse_index(const std::string& token, std::size_t& index) {
   return true;
 }
 
-std::string escape_token(const std::string& token) {
-  std::string s;
-  for (char c : token) {
-    if (c == '~')
-      s += "~0";
-    else if (c == '/')
-      s += "~1";
-    else
-      s += c;
-  }
-  return s;
-}
-
 void apply_one(json& document, const SceneOverride& o, const std::string& file) {
   const std::vector<std::string> tokens = tokens_of(json::json_pointer(o.pointer));
   const std::string from = fmt::format(" (--set {})", o.text);
@@ -56,7 +43,7 @@ void apply_one(json& document, const SceneOverride& o, const std::string& file) 
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& token = tokens[i];
     const bool last = i + 1 == tokens.size();
-    const std::string here = place + "/" + escape_token(token);
+    const std::string here = place + pointer_step(token);
     if (node->is_object()) {
       if (last) {
         (*node)[token] = o.value;
