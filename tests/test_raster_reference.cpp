@@ -15,21 +15,12 @@
 #include "common/scene_loader.h"
 #include "raster/raster.h"
 #include "raster/reference.h"
+#include "tests/scene_files.h"
 
 using namespace rayster;
 using namespace rayster::raster;
 
 namespace {
-
-std::vector<std::string> all_scenes() {
-  std::vector<std::string> paths;
-  for (const char* dir : {"/scenes", "/tests/data/scenes"})
-    for (const auto& entry :
-         std::filesystem::directory_iterator(std::string(RAYSTER_SOURCE_DIR) + dir))
-      if (entry.path().extension() == ".json") paths.push_back(entry.path().string());
-  std::sort(paths.begin(), paths.end());
-  return paths;
-}
 
 Scene scene_at(const std::string& path, int width, int height) {
   Scene scene = load_scene(path);
@@ -57,7 +48,7 @@ std::size_t differing_pixels(const HitBuffer& a, const HitBuffer& b) {
 
 TEST_CASE("the reference z-buffer loop gives the fast loop's hits bit for bit on every scene",
           "[raster][reference]") {
-  const std::vector<std::string> scenes = all_scenes();
+  const std::vector<std::string> scenes = rayster::testing::all_scene_files();
   REQUIRE(scenes.size() >= 20);
   for (const std::string& path : scenes) {
     // 203x117: not a multiple of the bins or of the kernel's blocks of 8 pixels.

@@ -23,21 +23,12 @@
 #include "raycast/embree_scene.h"
 #include "raycast/raycaster.h"
 #include "raycast/reference.h"
+#include "tests/scene_files.h"
 
 using namespace rayster;
 using namespace rayster::raycast;
 
 namespace {
-
-std::vector<std::string> all_scenes() {
-  std::vector<std::string> paths;
-  for (const char* dir : {"/scenes", "/tests/data/scenes"})
-    for (const auto& entry :
-         std::filesystem::directory_iterator(std::string(RAYSTER_SOURCE_DIR) + dir))
-      if (entry.path().extension() == ".json") paths.push_back(entry.path().string());
-  std::sort(paths.begin(), paths.end());
-  return paths;
-}
 
 // How many floats lie strictly between a and b, plus one (0: equal).
 long ulps_apart(float a, float b) {
@@ -53,7 +44,7 @@ long ulps_apart(float a, float b) {
 
 TEST_CASE("one ray per pixel finds the packet loop's hits on every scene (robust)",
           "[raycast][reference]") {
-  const std::vector<std::string> scenes = all_scenes();
+  const std::vector<std::string> scenes = rayster::testing::all_scene_files();
   REQUIRE(scenes.size() >= 20);
   for (const std::string& path : scenes) {
     INFO(path);
