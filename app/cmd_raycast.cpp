@@ -1,6 +1,7 @@
 // cmd_raycast.cpp: `rayster raycast [SCENE] -o OUT.png [--aov OUT.exr] [--shading ...]
 // [--size WxH] [--threads N] [--cull none|back] [--robust] [--terms OUT.exr]
-// [--path fast|reference] [--counters [--json]] [--warped | --explain X,Y [--json]]`.
+// [--path fast|reference] [--counters [--json]] [--warped | --explain X,Y [--json]]
+// [--steps DIR [--every N]]`.
 //
 // The shared work (options, scene, outputs) is app/render_cli.h's; this file only builds the
 // Embree scene, renders or explains, and hands the framebuffer back.
@@ -13,10 +14,12 @@
 #include "app/terms_export.h"
 #include "common/error.h"
 #include "common/frame.h"
+#include "common/steps_io.h"
 #include "raycast/embree_scene.h"
 #include "raycast/explain.h"
 #include "raycast/raycaster.h"
 #include "raycast/reference.h"
+#include "raycast/steps.h"
 #include "raycast/warped.h"
 
 namespace rayster::app {
@@ -28,6 +31,9 @@ struct RaycastArgs {
   bool robust = false;
   std::string terms;    // --terms OUT.exr ("" = none)
   bool warped = false;  // --warped: parallel rays in NDC (raycast/warped.h)
+  std::string steps;    // --steps DIR ("" = none)
+  int every = 1;
+  bool every_given = false;
 };
 
 // --warped: the scene warped into NDC and cast with parallel rays (raycast/warped.h).
@@ -43,6 +49,10 @@ void run_warped(RaycastArgs& args) {
   if (args.render.path != "fast" || args.render.counters)
     throw InputError("", args.render.counters ? "--counters" : "--path",
                      "cannot be combined with --warped (the warped caster has one path)");
+  if (!args.steps.empty())
+    throw InputError("", "--steps",
+                     "cannot be combined with --warped (the steps follow the perspective caster's "
+                     "tiles)");
   const Scene scene = prepare(args.render);
   if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
   const Frame frame = make_frame(scene, args.render.options);
@@ -73,6 +83,10 @@ void run_raycast(RaycastArgs& args) {
   const Scene scene = prepare(args.render);
   if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
   const Frame frame = make_frame(scene, args.render.options);
+  const raycast::StepsOptions steps{args.steps, args.every};
+  if (args.every_given && args.steps.empty())
+    throw InputError("", "--every", "goes with --steps DIR");
+  if (!args.steps.empty()) raycast::check_steps(steps, raycast::step_tiles(frame).size());
   const raycast::EmbreeScene embree(frame, raycast::render_scene_options(frame, args.robust));
 
   if (args.render.explain_pixel) {
@@ -111,6 +125,11 @@ void run_raycast(RaycastArgs& args) {
         fmt::print("{}", to_string(counters, "raycast"));
     }
   }
+  if (!args.steps.empty()) {
+    const std::size_t frames = raycast::write_steps(embree, steps);
+    if (!args.render.quiet && !args.render.json)
+      fmt::print("wrote {} step(s) to {}/ (color_NNNN.png, steps.gif)\n", frames, args.steps);
+  }
 }
 
 }  // namespace
@@ -133,6 +152,14 @@ void add_raycast_command(CLI::App& app) {
                 "Warp the scene into NDC (the projective transform, near-clipped before the "
                 "divide) and cast parallel rays there, one per pixel centre (seed: \"warp all of "
                 "space so that all the rays are parallel\"); cannot be combined with --explain");
+  cmd->add_option("--steps", args->steps,
+                  "Write the image after every tile (or every N) to this folder, in the order the "
+                  "render hands its tiles out, plus steps.gif");
+  cmd->add_option("--every", args->every,
+                  fmt::format("With --steps: tiles ({0}x{0} pixels) per frame (at most {1} frames)",
+                              raycast::kRaycastTileSize, kMaxStepFrames))
+      ->each([args](const std::string&) { args->every_given = true; })
+      ->capture_default_str();
   cmd->callback([args] { run_raycast(*args); });
 }
 

@@ -30,13 +30,18 @@
 #include "common/scene_loader.h"
 #include "common/scene_overrides.h"
 #include "common/shading_explain.h"
+#include "common/steps_io.h"
 #include "compare/compare.h"
 #include "compare/maps.h"
 #include "compare/mutations.h"
 #include "compare/render_both.h"
 #include "raster/explain.h"
+#include "raster/raster.h"
+#include "raster/steps.h"
 #include "raycast/embree_scene.h"
 #include "raycast/explain.h"
+#include "raycast/raycaster.h"
+#include "raycast/steps.h"
 
 namespace rayster::app {
 
@@ -140,11 +145,16 @@ std::vector<SceneEntry> collect_scenes(const std::vector<std::string>& inputs, b
 
 // ---- requests ---------------------------------------------------------------------------
 
+// What a request asks for: both renders, one pixel explained, or one step of an algorithm.
+enum class Api { Render, Explain, Step };
+
 struct RenderRequest {
   const SceneEntry* scene = nullptr;
   std::string shading = "phong", interp = "perspective", cull = "none", size, mutation;
   std::vector<std::string> set;
   std::optional<ivec2> pixel;  // /api/explain
+  std::string renderer;        // /api/step: "raster" or "raycast"
+  int step = 0, every = 1;     // /api/step: after step * every triangles (tiles)
 };
 
 std::string string_field(const json& body, const char* key, const std::string& fallback) {
@@ -168,7 +178,7 @@ int int_field(const json& body, const char* key) {
 }
 
 RenderRequest parse_request(const std::string& text, const std::vector<SceneEntry>& scenes,
-                            bool explain) {
+                            Api api) {
   json body;
   try {
     body = json::parse(text);
@@ -180,11 +190,16 @@ RenderRequest parse_request(const std::string& text, const std::vector<SceneEntr
   }
   if (!body.is_object())
     throw HttpError{400, "request: expected a JSON object, got " + json_kind(body)};
-  static const std::vector<std::string> known{"scene",    "shading", "interp", "cull", "size",
-                                              "mutation", "set",     "x",      "y"};
+  static const std::vector<std::string> known{"scene", "shading",  "interp", "cull",
+                                              "size",  "mutation", "set"};
+  static const std::vector<std::string> explain_fields{"x", "y"};
+  static const std::vector<std::string> step_fields{"renderer", "step", "every"};
+  const auto in = [](const std::vector<std::string>& v, const std::string& key) {
+    return std::find(v.begin(), v.end(), key) != v.end();
+  };
   for (const auto& item : body.items())
-    if (std::find(known.begin(), known.end(), item.key()) == known.end() ||
-        (!explain && (item.key() == "x" || item.key() == "y")))
+    if (!in(known, item.key()) && !(api == Api::Explain && in(explain_fields, item.key())) &&
+        !(api == Api::Step && in(step_fields, item.key())))
       throw HttpError{400, fmt::format("request: unknown field \"{}\"", item.key())};
 
   RenderRequest r;
@@ -217,7 +232,18 @@ RenderRequest parse_request(const std::string& text, const std::vector<SceneEntr
       r.set.push_back(s.get<std::string>());
     }
   }
-  if (explain) r.pixel = ivec2{int_field(body, "x"), int_field(body, "y")};
+  if (api == Api::Explain) r.pixel = ivec2{int_field(body, "x"), int_field(body, "y")};
+  if (api == Api::Step) {
+    r.renderer = string_field(body, "renderer", "raster");
+    if (r.renderer != "raster" && r.renderer != "raycast")
+      throw HttpError{400, fmt::format("request: /renderer: expected \"raster\" or \"raycast\", "
+                                       "got \"{}\"",
+                                       r.renderer.substr(0, 32))};
+    r.step = int_field(body, "step");
+    r.every = body.contains("every") ? int_field(body, "every") : 1;
+    if (r.every < 1)
+      throw HttpError{400, fmt::format("--every: must be at least 1, got {}", r.every)};
+  }
   return r;
 }
 
@@ -412,6 +438,110 @@ json explain_answer(const RenderRequest& r) {
           {"server_ms", ms_since(t0)}};
 }
 
+// Pixels whose colour differs between two framebuffers of the same size (every bit compared).
+std::size_t differing_pixels(const Framebuffer& a, const Framebuffer& b) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.pixel_count(); ++i)
+    if (a.color[i] != b.color[i]) ++n;
+  return n;
+}
+
+// One step of an algorithm, as `raster --steps` / `raycast --steps` compute it (the same
+// Stepper and TileStepper): the buffers after step * every triangles (tiles) and, at the last
+// step, whether the image is the one-shot render's (the render /api/render shows).
+json step_answer(const RenderRequest& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Job job = prepare_job(r);
+  const auto check_step = [&](std::size_t items, const char* what) {
+    const std::size_t frames = step_frame_count(items, r.every);
+    if (frames > kMaxStepFrames)
+      throw HttpError{400, fmt::format("--every: {} {} at --every {} make {} steps, more than "
+                                       "the limit of {}; use --every {} or more",
+                                       items, what, r.every, frames, kMaxStepFrames,
+                                       (items + kMaxStepFrames - 1) / kMaxStepFrames)};
+    if (r.step < 0 || std::size_t(r.step) > frames)
+      throw HttpError{400, fmt::format("request: /step: {} is outside 0 .. {} (the steps of {} "
+                                       "{} at --every {})",
+                                       r.step, frames, items, what, r.every)};
+    return frames;
+  };
+  json answer = {{"renderer", r.renderer}, {"step", r.step}, {"every", r.every}};
+  Framebuffer stepped, one_shot;
+  if (r.renderer == "raster") {
+    const Frame frame(job.scene, job.options.raster);
+    raster::Stepper stepper(frame, job.options.raster_only);
+    const std::size_t triangles = stepper.triangle_count();
+    const std::size_t frames = check_step(triangles, "triangles");
+    const std::size_t end = std::min(triangles, std::size_t(r.step) * std::size_t(r.every));
+    stepper.draw_until(r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0);
+    stepper.draw_until(end);
+    stepped = stepper.shade();
+    const OIIO::ImageBuf color = color_image(stepped);
+    OIIO::ImageBuf outlined = color.copy(OIIO::TypeDesc::UINT8);
+    stepper.outline(outlined);
+    Labeller labels;
+    json drawn = json::array();
+    for (const auto& [object, prim] : stepper.step_triangles())
+      drawn.push_back(
+          {{"object", object}, {"object_name", frame.scene->objects[object].name}, {"prim", prim}});
+    const auto [lo, hi] = stepper.depth_range();
+    answer.update({{"steps", frames},
+                   {"items", triangles},
+                   {"done", end},
+                   {"first", r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0},
+                   {"drawn", drawn},
+                   {"passed", stepper.step_passed()},
+                   {"failed", stepper.step_failed()},
+                   {"depth_range", {lo, hi}},
+                   {"images",
+                    {{"color", png_data_url(color)},
+                     {"outlined", png_data_url(outlined)},
+                     {"mask", png_data_url(stepper.mask_image(color))},
+                     {"depth", png_data_url(stepper.depth_image(&labels))}}}});
+    if (std::size_t(r.step) == frames) one_shot = raster::render(frame, job.options.raster_only);
+  } else {
+    const Frame frame(job.scene, job.options.raycast);
+    const raycast::EmbreeScene embree(frame, raycast::render_scene_options(frame, true));
+    raycast::TileStepper stepper(embree);
+    const std::size_t tiles = stepper.tile_count();
+    const std::size_t frames = check_step(tiles, "tiles");
+    const std::size_t end = std::min(tiles, std::size_t(r.step) * std::size_t(r.every));
+    stepper.trace_until(r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0);
+    stepper.trace_until(end);
+    stepped = stepper.shade();
+    const OIIO::ImageBuf image = stepper.image();
+    OIIO::ImageBuf outlined = image.copy(OIIO::TypeDesc::UINT8);
+    stepper.outline(outlined);
+    json current = json::array();
+    for (std::size_t t = r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0; t < end; ++t) {
+      const Tile& tile = stepper.tiles()[t];
+      current.push_back({tile.x0, tile.y0, tile.x1, tile.y1});
+    }
+    answer.update(
+        {{"steps", frames},
+         {"items", tiles},
+         {"done", end},
+         {"first", r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0},
+         {"tiles", current},
+         {"tile_size", raycast::kRaycastTileSize},
+         {"rays", stepper.rays()},
+         {"images", {{"color", png_data_url(image)}, {"outlined", png_data_url(outlined)}}}});
+    if (std::size_t(r.step) == frames) {
+      raycast::RaycastOptions ro;  // as compare::render_both: robust, the fast path
+      ro.robust = true;
+      ro.progress = false;
+      one_shot = raycast::render(embree, ro);
+    }
+  }
+  if (one_shot.pixel_count() > 0) {
+    const std::size_t differ = differing_pixels(stepped, one_shot);
+    answer["final"] = {
+        {"pixels", one_shot.pixel_count()}, {"differ", differ}, {"same_as_render", differ == 0}};
+  }
+  answer["server_ms"] = ms_since(t0);
+  return answer;
+}
+
 // The page's controls need each scene's editable values, as loaded (defaults filled in).
 json scene_list(const std::vector<SceneEntry>& scenes) {
   json list = json::array();
@@ -464,7 +594,9 @@ json scene_list(const std::vector<SceneEntry>& scenes) {
             {"max_pixels", kServeMaxPixels},
             {"max_body_bytes", kServeMaxBody},
             {"max_edits", kServeMaxEdits},
-            {"max_triangles", kServeMaxTriangles}}}};
+            {"max_triangles", kServeMaxTriangles},
+            {"max_steps", kMaxStepFrames},
+            {"raycast_tile_size", raycast::kRaycastTileSize}}}};
 }
 
 // ---- the server -------------------------------------------------------------------------
@@ -539,7 +671,7 @@ void run_serve(const ServeArgs& args) {
     std::string message =
         fmt::format("{} {}: {}", req.method, req.path.substr(0, 200),
                     res.status == 404 ? "no such page or API call (GET /, GET /api/scenes, "
-                                        "POST /api/render, POST /api/explain)"
+                                        "POST /api/render, POST /api/explain, POST /api/step)"
                                       : fmt::format("HTTP {}", res.status));
     if (res.status == 413)
       message = fmt::format("request: the body is larger than the limit ({} bytes)", kServeMaxBody);
@@ -569,8 +701,8 @@ void run_serve(const ServeArgs& args) {
   });
 
   RenderPool pool(args.jobs);
-  const auto work = [&](bool explain) {
-    return [&, explain](const httplib::Request& req, httplib::Response& res) {
+  const auto work = [&](Api api) {
+    return [&, api](const httplib::Request& req, httplib::Response& res) {
       if (!pool.try_acquire()) {
         res.set_header("Retry-After", "1");
         return send_error(
@@ -581,8 +713,11 @@ void run_serve(const ServeArgs& args) {
         ~Release() { p.release(); }
       } release{pool};
       try {
-        const RenderRequest r = parse_request(req.body, scenes, explain);
-        send_json(res, 200, explain ? explain_answer(r) : render_answer(r));
+        const RenderRequest r = parse_request(req.body, scenes, api);
+        send_json(res, 200,
+                  api == Api::Explain ? explain_answer(r)
+                  : api == Api::Step  ? step_answer(r)
+                                      : render_answer(r));
       } catch (const HttpError& e) {
         send_error(res, e.status, e.message);
       } catch (const InputError& e) {
@@ -590,8 +725,9 @@ void run_serve(const ServeArgs& args) {
       }
     };
   };
-  server.Post("/api/render", work(false));
-  server.Post("/api/explain", work(true));
+  server.Post("/api/render", work(Api::Render));
+  server.Post("/api/explain", work(Api::Explain));
+  server.Post("/api/step", work(Api::Step));
 
   const int port = args.port == 0 ? server.bind_to_any_port(args.host)
                                   : (server.bind_to_port(args.host, args.port) ? args.port : -1);

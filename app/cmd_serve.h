@@ -8,6 +8,8 @@
 //   GET  /api/scenes       the scenes served (by id), their editable values, the mutations
 //   POST /api/render       both renders, the classes and the difference maps (PNG, base64)
 //   POST /api/explain      both explanations of one pixel (as --explain X,Y --json prints)
+//   POST /api/step         one step of either algorithm (as raster/raycast --steps computes
+//                          it), and at the last step whether the image is the render's
 //
 // A request names a scene by its listed id, never by a path. Bad input is a 4xx with the
 // command line's one-line message ({"error": "..."}); more renders than the pool holds get a

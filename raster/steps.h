@@ -24,29 +24,81 @@
 // numbers map to triangle numbers).
 #pragma once
 
+#include <OpenImageIO/imagebuf.h>
+
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/frame.h"
+#include "common/framebuffer.h"
+#include "common/hit.h"
+#include "common/steps_io.h"
 #include "raster/options.h"
 
 namespace rayster::raster {
 
-// At most this many frames (files pile up fast); raise --every for bigger scenes.
-inline constexpr std::size_t kMaxStepFrames = 2000;
+using rayster::kMaxAnimationFrames;
+using rayster::kMaxStepFrames;
+using rayster::step_frame_count;
 inline constexpr std::size_t kContactSheetFrames = 48;
-inline constexpr std::size_t kMaxAnimationFrames = 200;
-inline constexpr int kAnimationFps = 4;
 
 struct StepsOptions {
   std::string dir;  // created if missing (its parent must exist)
   int every = 1;    // triangles per frame, >= 1
 };
 
-std::size_t step_frame_count(std::size_t triangles, int every);
 // Throws InputError (naming the option) for every < 1, more than kMaxStepFrames frames, or a
 // folder that cannot be created or written. Writes nothing.
 void check_steps(const StepsOptions& options, std::size_t triangles);
+
+// The z-buffer algorithm one step at a time, the same stages the render runs (bin_frame once,
+// then draw_bin and resolve_tile per tile, the shared fragment stage on the visibility buffer
+// as it stands): what --steps writes and what the viewer's step-through shows.
+class Stepper {
+ public:
+  Stepper(const Frame& frame, const RasterOptions& options);
+  ~Stepper();
+  Stepper(const Stepper&) = delete;
+  Stepper& operator=(const Stepper&) = delete;
+
+  // Triangles submitted (culled and off-screen ones included, so steps map to triangles).
+  std::size_t triangle_count() const;
+  // Draws the triangles at drawing positions [drawn(), end): the buffers then hold the state
+  // after triangles 0 .. end - 1, and the step's masks mark this call's fragments.
+  void draw_until(std::size_t end);
+  std::size_t drawn() const;
+
+  const HitBuffer& hits() const;
+  // The colour buffer as it is: the shared fragment stage on the visibility buffer so far
+  // (after the last triangle, the render).
+  Framebuffer shade() const;
+  // The last draw_until's triangles (object, prim), those with fragments on screen.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> step_triangles() const;
+  // The last draw_until's pixels: with a fragment that passed the depth test, with fragments
+  // that all failed.
+  std::size_t step_passed() const;
+  std::size_t step_failed() const;
+  // Eye depths mapped to bright (near) and dark (far): those visible in the final image.
+  std::pair<double, double> depth_range() const;
+
+  // The last draw_until's triangles outlined (yellow) on `image`.
+  void outline(OIIO::ImageBuf& image) const;
+  // `color` with the step's fragments green where one passed the depth test, red where all
+  // failed, dimmed elsewhere, and the step's triangles outlined.
+  OIIO::ImageBuf mask_image(const OIIO::ImageBuf& color) const;
+  // The z-buffer through the colour map over depth_range(), FAR in dark grey, with the colour
+  // bar under it; its labels in eye depth when `labels` is given.
+  OIIO::ImageBuf depth_image(Labeller* labels) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
 
 struct StepsResult {
   std::size_t frames = 0;

@@ -1,10 +1,13 @@
 // `rayster raycast` as a student runs it: outputs appear, --explain --json is one JSON
 // document, --threads does not change the image, and bad input gets one message, exit code 2
 // and no files.
+#include <OpenImageIO/imagebuf.h>
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,6 +16,7 @@
 #include <string>
 
 #include "common/image_io.h"
+#include "raycast/steps.h"
 #include "tests/cli_support.h"
 
 namespace fs = std::filesystem;
@@ -137,4 +141,47 @@ TEST_CASE("bad input to rayster raycast: one message, exit code 2, no files", "[
   CHECK_FALSE(fs::exists(png));
   CHECK_FALSE(fs::exists(exr));
   CHECK(files_in(dir.path) == files_before);
+}
+
+TEST_CASE("rayster raycast --steps writes the image tile by tile, the last frame the render",
+          "[raycast][cli]") {
+  TempDir dir;
+  // 150x100 in 64x64 tiles: 3 x 2 tiles, one frame each.
+  const Run r = run_rayster(
+      dir, "raycast --size 150x100 -q -o " + (dir / "out.png") + " --steps " + (dir / "frames"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const fs::path frames = dir.path / "frames";
+  CHECK(fs::exists(frames / "color_0006.png"));
+  CHECK_FALSE(fs::exists(frames / "color_0007.png"));
+  CHECK(fs::exists(frames / "steps.gif"));
+  OIIO::ImageBuf render((dir.path / "out.png").string()),
+      last((frames / "color_0006.png").string()), first((frames / "color_0001.png").string());
+  REQUIRE(render.read(0, 0, true, OIIO::TypeDesc::UINT8));
+  REQUIRE(last.read(0, 0, true, OIIO::TypeDesc::UINT8));
+  REQUIRE(first.read(0, 0, true, OIIO::TypeDesc::UINT8));
+  CHECK(std::memcmp(render.localpixels(), last.localpixels(), 150 * 100 * 3) == 0);
+  // After the first tile: its pixels are the render's, every other pixel has no ray yet.
+  const auto* a = static_cast<const std::uint8_t*>(first.localpixels());
+  const auto* b = static_cast<const std::uint8_t*>(render.localpixels());
+  std::size_t inside_same = 0, outside_grey = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 150; ++x) {
+      const std::size_t i = 3 * (std::size_t(y) * 150 + x);
+      if (x < 64 && y < 64)
+        inside_same += std::memcmp(a + i, b + i, 3) == 0;
+      else
+        outside_grey +=
+            a[i] == rayster::raycast::no_ray_grey(x, y) && a[i + 1] == a[i] && a[i + 2] == a[i];
+    }
+  CHECK(inside_same == 64 * 64);
+  CHECK(outside_grey == 150 * 100 - 64 * 64);
+}
+
+TEST_CASE("rayster raycast --steps refuses bad input with one message and no files",
+          "[raycast][cli]") {
+  check_refused("raycast -o out.png --steps frames --every 0", "--every");
+  check_refused("raycast -o out.png --every 2", "--every");  // without --steps
+  check_refused("raycast -o out.png --steps frames --warped", "--steps");
+  check_refused("raycast -o out.png --steps no_such_folder/frames", "no_such_folder");
 }

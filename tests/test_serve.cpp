@@ -297,3 +297,92 @@ TEST_CASE("rayster serve under load: every answer 200 or 503, memory bounded, st
   CHECK(post(port, "/api/render", body).status == 200);
   CHECK(server.stop() == 0);
 }
+
+TEST_CASE("rayster serve steps through both algorithms to the one-shot render", "[serve]") {
+  Server server({scene("overlap.json")});
+  const int port = server.port();
+  const json base{{"scene", "overlap"}, {"size", "150x100"}};
+  const auto step = [&](const std::string& renderer, int n, int every) {
+    json body = base;
+    body["renderer"] = renderer;
+    body["step"] = n;
+    body["every"] = every;
+    return post(port, "/api/step", body);
+  };
+  const Answer render = post(port, "/api/render", base);
+  REQUIRE(render.status == 200);
+  const int triangles = render.body["triangles"].get<int>();
+  REQUIRE(triangles > 100);
+  // More than kMaxStepFrames steps are refused, with the --every that would do.
+  const Answer many = step("raster", 0, 1);
+  CHECK(many.status == 400);
+  CHECK(many.body.value("error", "").find("use --every 2 or more") != std::string::npos);
+
+  // The rasterizer: before the first triangle nothing is drawn; `every` triangles a step.
+  const int every = (triangles + 49) / 50, steps = (triangles + every - 1) / every;
+  const Answer zero = step("raster", 0, every);
+  REQUIRE(zero.status == 200);
+  CHECK(zero.body["steps"] == steps);
+  CHECK(zero.body["done"] == 0);
+  CHECK(zero.body["passed"] == 0);
+  CHECK(zero.body["drawn"].empty());
+  CHECK_FALSE(zero.body.contains("final"));
+  const Answer one = step("raster", 1, every);
+  REQUIRE(one.status == 200);
+  CHECK(one.body["first"] == 0);
+  CHECK(one.body["done"] == every);
+  CHECK(one.body["passed"].get<int>() > 0);  // the first triangle on screen: nothing in front
+  CHECK(one.body["failed"] == 0);
+  for (const char* image : {"color", "outlined", "mask", "depth"})
+    CHECK(one.body["images"][image].get<std::string>().rfind("data:image/png;base64,", 0) == 0);
+  CHECK(one.body["images"]["color"] != one.body["images"]["outlined"]);
+  // The last step: every triangle drawn, the image the render's.
+  const Answer last = step("raster", steps, every);
+  REQUIRE(last.status == 200);
+  CHECK(last.body["done"] == triangles);
+  REQUIRE(last.body.contains("final"));
+  CHECK(last.body["final"]["pixels"] == 150 * 100);
+  CHECK(last.body["final"]["differ"] == 0);
+  CHECK(last.body["final"]["same_as_render"] == true);
+  // In bigger steps the last one is the same image.
+  const Answer coarse = step("raster", (triangles + 5 * every - 1) / (5 * every), 5 * every);
+  REQUIRE(coarse.status == 200);
+  CHECK(coarse.body["final"]["same_as_render"] == true);
+  CHECK(coarse.body["images"]["color"] == last.body["images"]["color"]);
+
+  // The ray caster: 3 x 2 tiles of 64x64, a ray per pixel of each traced tile.
+  const Answer tile = step("raycast", 1, 1);
+  REQUIRE(tile.status == 200);
+  CHECK(tile.body["steps"] == 6);
+  CHECK(tile.body["rays"] == 64 * 64);
+  CHECK(tile.body["tiles"] == json::array({json::array({0, 0, 64, 64})}));
+  const Answer traced = step("raycast", 6, 1);
+  REQUIRE(traced.status == 200);
+  CHECK(traced.body["rays"] == 150 * 100);
+  CHECK(traced.body["final"]["same_as_render"] == true);
+
+  // Bad steps: 400 with one message, and the server keeps serving.
+  struct Case {
+    json body;
+    std::string phrase;
+  };
+  const std::vector<Case> cases{
+      {{{"scene", "overlap"}, {"renderer", "raster"}, {"step", steps + 1}, {"every", every}},
+       "/step:"},
+      {{{"scene", "overlap"}, {"renderer", "raster"}, {"step", -1}, {"every", every}}, "/step:"},
+      {{{"scene", "overlap"}, {"renderer", "gl"}, {"step", 0}}, "/renderer"},
+      {{{"scene", "overlap"}, {"renderer", "raster"}, {"step", 0}, {"every", 0}}, "--every"},
+      {{{"scene", "overlap"}, {"renderer", "raster"}}, "missing field \"step\""},
+      {{{"scene", "overlap"}, {"renderer", "raster"}, {"step", "1"}}, "/step: expected an integer"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.body.dump());
+    const Answer a = post(port, "/api/step", c.body);
+    CHECK(a.status == 400);
+    CHECK(a.body.value("error", "").find(c.phrase) != std::string::npos);
+  }
+  // The step fields belong to /api/step only.
+  CHECK(post(port, "/api/render", json{{"scene", "overlap"}, {"step", 1}}).status == 400);
+  CHECK(step("raycast", 0, 1).status == 200);
+  CHECK(server.stop() == 0);
+}

@@ -22,6 +22,12 @@ const state = {
   outline: null,     // [[x, y] x 3] the explained pixel's triangle, in image coordinates
   sequence: 0,       // of render requests, so that a late answer never overwrites a newer one
   flipped: false,
+  step: {            // the step-through (POST /api/step)
+    answer: null,    // the last answer shown
+    images: {},      // its images, loaded
+    sequence: 0,
+    playing: false,
+  },
 };
 
 function escapePointer(token) {
@@ -162,6 +168,9 @@ function chooseScene(id) {
   state.pixel = null;
   state.outline = null;
   $("explain").hidden = true;
+  $("step-slider").value = "0";
+  $("step-every").value = String(Math.max(1, Math.ceil(state.scene.triangles / 400)));
+  if (stepRenderer() === "raycast") $("step-every").value = "1";
   buildControls();
   render();
 }
@@ -234,6 +243,7 @@ function drawAB() {
 function redrawAll() {
   for (const [key] of VIEWS) drawView(key);
   drawAB();
+  drawSteps();
 }
 
 function pixelOf(event) {
@@ -294,6 +304,7 @@ async function render() {
     redrawAll();
     if (state.pixel) explain(...state.pixel);
     document.body.dataset.rendered = String(sequence);
+    loadStep(Math.min(Number($("step-slider").value), stepCount(answer)));
   } catch (error) {
     if (sequence === state.sequence) showError(error.message);
   } finally {
@@ -328,6 +339,171 @@ function showResult(r) {
     text += `\n\nmutation ${r.mutation.name} (${r.mutation.renderer}): ${r.mutation.change}\n` +
       `expected: ${r.mutation.expected}; compare saw: ${r.mutation.observed}`;
   $("commands").textContent = text;
+}
+
+// ---- step through ----------------------------------------------------------------------
+
+const STEP_VIEWS = {
+  raster: [["color", "colour buffer so far (the shared fragment stage on the visibility buffer)"],
+           ["mask", "this step's fragments: green passed the depth test, red failed"],
+           ["depth", "z-buffer (eye depth, scale fitted to the visible depths)"]],
+  raycast: [["color", "the image so far (checkerboard: no ray yet)"]],
+};
+
+function stepRenderer() {
+  return document.querySelector('input[name="step-renderer"]:checked').value;
+}
+
+function buildStepViews() {
+  const box = $("step-images");
+  box.replaceChildren();
+  for (const [key, label] of STEP_VIEWS[stepRenderer()]) {
+    const view = el("div", undefined, { class: "view" });
+    const scroll = el("div", undefined, { class: "scroll" });
+    const canvas = el("canvas", undefined, { "data-step-view": key });
+    canvas.addEventListener("click", (e) => explain(...pixelOf(e)));
+    scroll.append(canvas);
+    view.append(el("h3", label), scroll);
+    box.append(view);
+  }
+}
+
+function drawSteps() {
+  const outline = $("step-outline").checked;
+  for (const [key] of STEP_VIEWS[stepRenderer()]) {
+    const canvas = document.querySelector(`canvas[data-step-view="${key}"]`);
+    const image = state.step.images[key === "color" && outline ? "outlined" : key];
+    if (!canvas || !image) continue;
+    canvas.width = image.naturalWidth;
+    canvas.height = image.naturalHeight;
+    canvas.style.width = `${image.naturalWidth * zoom()}px`;
+    const ctx = canvas.getContext("2d");
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(image, 0, 0);
+    if (key !== "depth") drawOverlay(ctx);
+  }
+}
+
+// The steps of the current view (the server says the same in each /api/step answer).
+function stepCount(r) {
+  const every = Math.max(1, Math.floor(Number($("step-every").value) || 1));
+  const items = stepRenderer() === "raster" ? r.triangles
+    : Math.ceil(r.width / state.listing.limits.raycast_tile_size) *
+      Math.ceil(r.height / state.listing.limits.raycast_tile_size);
+  return Math.ceil(items / every);
+}
+
+function defaultEvery(renderer) {
+  // About 400 steps at most for a big scene; every triangle (tile) for a small one.
+  if (renderer === "raycast" || !state.result) return 1;
+  return Math.max(1, Math.ceil(state.result.triangles / 400));
+}
+
+function stepText(a) {
+  const info = $("step-info");
+  info.replaceChildren();
+  const range = a.done - a.first > 1 ? `${a.first} .. ${a.done - 1}` : `${a.first}`;
+  if (a.step === 0) {
+    info.append(a.renderer === "raster"
+      ? `Before the first triangle: the z-buffer cleared to FAR, no fragments. ${a.items} triangles to draw.`
+      : `Before the first ray: ${a.items} tiles of ${a.tile_size}x${a.tile_size} pixels to trace.`);
+  } else if (a.renderer === "raster") {
+    const names = a.drawn.map((t) => `${t.object_name || "object " + t.object} prim ${t.prim}`);
+    info.append(`Triangle${a.done - a.first > 1 ? "s" : ""} ${range} of ${a.items} (submission order)` +
+      (names.length ? `: ${names.slice(0, 6).join(", ")}${names.length > 6 ? ", ..." : ""}. ` :
+        ": culled or off screen, no fragments. "));
+    info.append(el("span", `${a.passed} pixels passed`, { class: "pass" }), " the depth test, ",
+                el("span", `${a.failed} failed`, { class: "fail-text" }), ". ");
+    info.append(`Depth colour scale: eye depth ${fmt(a.depth_range[0])} (bright) .. ` +
+      `${fmt(a.depth_range[1])} (dark), the depths visible in the final image; grey: FAR.`);
+  } else {
+    const t = a.tiles[a.tiles.length - 1];
+    info.append(`Tile${a.tiles.length > 1 ? "s" : ""} ${range} of ${a.items}` +
+      (t ? ` (last: x ${t[0]}..${t[2] - 1}, y ${t[1]}..${t[3] - 1})` : "") +
+      `: ${a.rays} rays cast so far, one per pixel, each intersected with every object.`);
+  }
+  const final = $("step-final");
+  if (a.final) {
+    final.textContent = a.final.same_as_render
+      ? `Last step: the image equals the one-shot render (all ${a.final.pixels} pixels identical).`
+      : `Last step: the image differs from the one-shot render in ${a.final.differ} of ${a.final.pixels} pixels.`;
+    final.className = a.final.same_as_render ? "same" : "differ";
+  } else {
+    final.textContent = "";
+    final.className = "";
+  }
+}
+
+async function loadStep(step) {
+  if (!state.scene) return;
+  const sequence = ++state.step.sequence;
+  const renderer = stepRenderer();
+  const every = Math.max(1, Math.floor(Number($("step-every").value) || 1));
+  try {
+    const a = await post("/api/step", { ...requestBody(), renderer, step, every });
+    if (sequence !== state.step.sequence) return false;
+    const images = {};
+    for (const [key, src] of Object.entries(a.images)) images[key] = await loadImage(src);
+    if (sequence !== state.step.sequence) return false;
+    state.step.answer = a;
+    state.step.images = images;
+    const slider = $("step-slider");
+    slider.max = String(a.steps);
+    slider.value = String(a.step);
+    $("step-label").textContent = `step ${a.step} of ${a.steps}` +
+      ` (${a.every} ${a.renderer === "raster" ? "triangle" : "tile"}${a.every > 1 ? "s" : ""} a step; server ${a.server_ms.toFixed(0)} ms)`;
+    stepText(a);
+    drawSteps();
+    document.body.dataset.stepped = `${a.renderer}:${a.step}:${a.steps}`;
+    return true;
+  } catch (error) {
+    if (sequence === state.step.sequence) {
+      showError(error.message);
+      stopPlaying();
+    }
+    return false;
+  }
+}
+
+function stopPlaying() {
+  state.step.playing = false;
+  $("step-play").textContent = "play";
+}
+
+async function play() {
+  if (state.step.playing) return stopPlaying();
+  state.step.playing = true;
+  $("step-play").textContent = "pause";
+  const slider = $("step-slider");
+  if (Number(slider.value) >= Number(slider.max)) await loadStep(0);
+  while (state.step.playing && Number(slider.value) < Number(slider.max)) {
+    if (!(await loadStep(Number(slider.value) + 1))) break;
+    await new Promise((r) => setTimeout(r, 200));
+  }
+  stopPlaying();
+}
+
+function setupSteps() {
+  buildStepViews();
+  const slider = $("step-slider");
+  const go = (n) => {
+    stopPlaying();
+    loadStep(Math.min(Math.max(n, 0), Number(slider.max)));
+  };
+  $("step-first").addEventListener("click", () => go(0));
+  $("step-prev").addEventListener("click", () => go(Number(slider.value) - 1));
+  $("step-next").addEventListener("click", () => go(Number(slider.value) + 1));
+  $("step-last").addEventListener("click", () => go(Number(slider.max)));
+  $("step-play").addEventListener("click", play);
+  slider.addEventListener("change", () => go(Number(slider.value)));
+  $("step-every").addEventListener("change", () => go(0));
+  $("step-outline").addEventListener("change", drawSteps);
+  for (const r of document.querySelectorAll('input[name="step-renderer"]'))
+    r.addEventListener("change", () => {
+      $("step-every").value = String(defaultEvery(stepRenderer()));
+      buildStepViews();
+      go(0);
+    });
 }
 
 // ---- explain ---------------------------------------------------------------------------
@@ -480,6 +656,7 @@ async function start() {
   for (const m of state.listing.mutations)
     $("mutation").append(new Option(`${m.name} (${m.renderer})`, m.name));
   buildViews();
+  setupSteps();
   $("scene").addEventListener("change", () => chooseScene($("scene").value));
   for (const id of ["shading", "interp", "cull", "size"]) $(id).addEventListener("change", render);
   $("mutation").addEventListener("change", () => {

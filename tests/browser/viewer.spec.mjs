@@ -127,3 +127,72 @@ test("a bad override shows the loader's message; a good one shows as a command l
   await expect(page.locator("#error")).toBeHidden();
   await expect(page.locator("#commands")).toContainText("--set '/camera/fovy=25'");
 });
+
+test("step the rasterizer to the end: the image is the one-shot render", async ({ page }) => {
+  await page.goto(url);
+  await rendered(page, 0);
+  await page.waitForFunction(() => (document.body.dataset.stepped || "").startsWith("raster:0:"));
+  const steps = Number((await page.evaluate(() => document.body.dataset.stepped)).split(":")[2]);
+  expect(steps).toBeGreaterThan(1);
+  // One step on: the first triangle(s) outlined, their fragments coloured by the depth test.
+  await page.click("#step-next");
+  await page.waitForFunction(() => (document.body.dataset.stepped || "").startsWith("raster:1:"));
+  await expect(page.locator("#step-info")).toContainText("passed");
+  await page.evaluate((n) => {  // drag the slider half way
+    const slider = document.getElementById("step-slider");
+    slider.value = String(n);
+    slider.dispatchEvent(new Event("change"));
+  }, Math.ceil(steps / 2));
+  await page.waitForFunction((n) => document.body.dataset.stepped === `raster:${n}`, `${Math.ceil(steps / 2)}:${steps}`);
+  await expect(page.locator("#step-final")).toHaveText("");
+  await page.locator("#steps").screenshot({ path: `${out}/viewer-steps-raster.png` });
+  // To the end, without the outline: the colour buffer equals the rasterizer's image.
+  await page.click("#step-last");
+  await page.waitForFunction((n) => document.body.dataset.stepped === `raster:${n}:${n}`, steps);
+  await expect(page.locator("#step-final")).toContainText("equals the one-shot render");
+  await page.locator("#steps").screenshot({ path: `${out}/viewer-steps-raster-end.png` });
+  await page.uncheck("#step-outline");
+  const same = await page.evaluate(() => {
+    const read = (selector) => {
+      const c = document.querySelector(selector);
+      return { w: c.width, h: c.height, data: c.getContext("2d").getImageData(0, 0, c.width, c.height).data };
+    };
+    const a = read('canvas[data-step-view="color"]'), b = read('canvas[data-view="raster"]');
+    if (a.w !== b.w || a.h !== b.h) return -1;
+    let differ = 0;
+    for (let i = 0; i < a.data.length; i += 4)
+      if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) ++differ;
+    return differ;
+  });
+  expect(same).toBe(0);
+  // Before the end the image is not yet the render's (the test could fail).
+  await page.click("#step-prev");
+  await page.waitForFunction((n) => document.body.dataset.stepped === `raster:${n - 1}:${n}`, steps);
+  await page.click("#step-first");
+  await page.waitForFunction((n) => document.body.dataset.stepped === `raster:0:${n}`, steps);
+  const blank = await page.evaluate(() => {
+    const c = document.querySelector('canvas[data-step-view="color"]');
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    const r = document.querySelector('canvas[data-view="raster"]');
+    const e = r.getContext("2d").getImageData(0, 0, r.width, r.height).data;
+    let differ = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] !== e[i] || d[i + 1] !== e[i + 1] || d[i + 2] !== e[i + 2]) ++differ;
+    return differ;
+  });
+  expect(blank).toBeGreaterThan(1000);
+
+  // The ray caster, tile by tile: play a few tiles, then the end.
+  await page.check('input[name="step-renderer"][value="raycast"]');
+  await page.waitForFunction(() => (document.body.dataset.stepped || "").startsWith("raycast:0:"));
+  const tiles = Number((await page.evaluate(() => document.body.dataset.stepped)).split(":")[2]);
+  expect(tiles).toBe(10 * 8);  // 640x480 in 64x64 tiles
+  await page.click("#step-play");
+  await page.waitForFunction(() => Number((document.body.dataset.stepped || "").split(":")[1]) >= 3);
+  await page.click("#step-play");  // pause
+  await expect(page.locator("#step-play")).toHaveText("play");
+  await expect(page.locator("#step-info")).toContainText("rays cast so far");
+  await page.locator("#steps").screenshot({ path: `${out}/viewer-steps-raycast.png` });
+  await page.click("#step-last");
+  await page.waitForFunction((n) => document.body.dataset.stepped === `raycast:${n}:${n}`, tiles);
+  await expect(page.locator("#step-final")).toContainText("equals the one-shot render");
+});
