@@ -27,6 +27,7 @@
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/image_io.h"
+#include "common/render_counters.h"
 #include "common/scene_loader.h"
 #include "common/scene_overrides.h"
 #include "common/shading_explain.h"
@@ -37,10 +38,12 @@
 #include "compare/render_both.h"
 #include "raster/explain.h"
 #include "raster/raster.h"
+#include "raster/reference.h"
 #include "raster/steps.h"
 #include "raycast/embree_scene.h"
 #include "raycast/explain.h"
 #include "raycast/raycaster.h"
+#include "raycast/reference.h"
 #include "raycast/steps.h"
 
 namespace rayster::app {
@@ -146,7 +149,7 @@ std::vector<SceneEntry> collect_scenes(const std::vector<std::string>& inputs, b
 // ---- requests ---------------------------------------------------------------------------
 
 // What a request asks for: both renders, one pixel explained, or one step of an algorithm.
-enum class Api { Render, Explain, Step };
+enum class Api { Render, Explain, Step, Counters };
 
 struct RenderRequest {
   const SceneEntry* scene = nullptr;
@@ -542,6 +545,34 @@ json step_answer(const RenderRequest& r) {
   return answer;
 }
 
+// What each renderer did for this view, counted by the reference loops (as `--path reference
+// --counters --json` prints): the loop inversion in numbers.
+json counters_answer(const RenderRequest& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Job job = prepare_job(r);
+  RenderCounters a, b;
+  {
+    const Frame frame(job.scene, job.options.raycast);
+    const raycast::EmbreeScene embree(frame, raycast::render_scene_options(frame, true));
+    raycast::render_reference(embree, false, nullptr, &a);
+  }
+  {
+    const Frame frame(job.scene, job.options.raster);
+    raster::render_reference(frame, job.options.raster_only, nullptr, &b);
+  }
+  const json commands = command_lines(r, job);
+  const std::string with = " --path reference --counters --json";
+  return {{"objects", job.scene.objects.size()},
+          {"triangles", job.scene.triangle_count()},
+          {"pixels", (long long)job.scene.image.width * job.scene.image.height},
+          {"raycast", to_json(a, "raycast")},
+          {"raster", to_json(b, "raster")},
+          {"commands",
+           {{"raycast", commands["raycast"].get<std::string>() + with},
+            {"raster", commands["raster"].get<std::string>() + with}}},
+          {"server_ms", ms_since(t0)}};
+}
+
 // The page's controls need each scene's editable values, as loaded (defaults filled in).
 json scene_list(const std::vector<SceneEntry>& scenes) {
   json list = json::array();
@@ -671,7 +702,8 @@ void run_serve(const ServeArgs& args) {
     std::string message =
         fmt::format("{} {}: {}", req.method, req.path.substr(0, 200),
                     res.status == 404 ? "no such page or API call (GET /, GET /api/scenes, "
-                                        "POST /api/render, POST /api/explain, POST /api/step)"
+                                        "POST /api/render, POST /api/explain, POST /api/step, POST "
+                                        "/api/counters)"
                                       : fmt::format("HTTP {}", res.status));
     if (res.status == 413)
       message = fmt::format("request: the body is larger than the limit ({} bytes)", kServeMaxBody);
@@ -715,9 +747,10 @@ void run_serve(const ServeArgs& args) {
       try {
         const RenderRequest r = parse_request(req.body, scenes, api);
         send_json(res, 200,
-                  api == Api::Explain ? explain_answer(r)
-                  : api == Api::Step  ? step_answer(r)
-                                      : render_answer(r));
+                  api == Api::Explain    ? explain_answer(r)
+                  : api == Api::Step     ? step_answer(r)
+                  : api == Api::Counters ? counters_answer(r)
+                                         : render_answer(r));
       } catch (const HttpError& e) {
         send_error(res, e.status, e.message);
       } catch (const InputError& e) {
@@ -728,6 +761,7 @@ void run_serve(const ServeArgs& args) {
   server.Post("/api/render", work(Api::Render));
   server.Post("/api/explain", work(Api::Explain));
   server.Post("/api/step", work(Api::Step));
+  server.Post("/api/counters", work(Api::Counters));
 
   const int port = args.port == 0 ? server.bind_to_any_port(args.host)
                                   : (server.bind_to_port(args.host, args.port) ? args.port : -1);

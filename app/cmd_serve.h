@@ -10,6 +10,7 @@
 //   POST /api/explain      both explanations of one pixel (as --explain X,Y --json prints)
 //   POST /api/step         one step of either algorithm (as raster/raycast --steps computes
 //                          it), and at the last step whether the image is the render's
+//   POST /api/counters     what each renderer did (--path reference --counters --json)
 //
 // A request names a scene by its listed id, never by a path. Bad input is a 4xx with the
 // command line's one-line message ({"error": "..."}); more renders than the pool holds get a

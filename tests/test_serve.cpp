@@ -386,3 +386,30 @@ TEST_CASE("rayster serve steps through both algorithms to the one-shot render", 
   CHECK(step("raycast", 0, 1).status == 200);
   CHECK(server.stop() == 0);
 }
+
+TEST_CASE("rayster serve counts what each renderer did, as --counters --json does", "[serve]") {
+  Server server({scene("overlap.json")});
+  const Answer c = post(server.port(), "/api/counters",
+                        json{{"scene", "overlap"}, {"size", "160x120"}, {"cull", "back"}});
+  REQUIRE(c.status == 200);
+  CHECK(c.body["raycast"]["rays"] == 160 * 120);
+  CHECK(c.body["commands"]["raster"].get<std::string>().find("--cull back") != std::string::npos);
+  // The same numbers as the command lines the page shows.
+  for (const char* renderer : {"raycast", "raster"}) {
+    const std::string command = c.body["commands"][renderer].get<std::string>();
+    REQUIRE(command.rfind("rayster ", 0) == 0);
+    const std::string line = std::string(RAYSTER_BINARY) + " " + command.substr(8) + " -q";
+    INFO(line);
+    FILE* pipe = popen(line.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::string out;
+    char buffer[4096];
+    for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+    CHECK(pclose(pipe) == 0);
+    CHECK(json::parse(out, nullptr, false) == c.body[renderer]);
+  }
+  CHECK(c.body["raster"]["triangles_culled"].get<int>() > 0);
+  CHECK(post(server.port(), "/api/counters", json{{"scene", "overlap"}, {"step", 1}}).status ==
+        400);
+  CHECK(server.stop() == 0);
+}

@@ -304,6 +304,7 @@ async function render() {
     redrawAll();
     if (state.pixel) explain(...state.pixel);
     document.body.dataset.rendered = String(sequence);
+    loadCounters(sequence);
     loadStep(Math.min(Number($("step-slider").value), stepCount(answer)));
   } catch (error) {
     if (sequence === state.sequence) showError(error.message);
@@ -339,6 +340,40 @@ function showResult(r) {
     text += `\n\nmutation ${r.mutation.name} (${r.mutation.renderer}): ${r.mutation.change}\n` +
       `expected: ${r.mutation.expected}; compare saw: ${r.mutation.observed}`;
   $("commands").textContent = text;
+}
+
+// ---- cost counters ---------------------------------------------------------------------
+
+// The loop inversion in numbers: per pixel over objects (one ray per pixel) versus per
+// object over pixels (every triangle set up, its fragments tested against the z-buffer).
+async function loadCounters(sequence) {
+  try {
+    const c = await post("/api/counters", requestBody());
+    if (sequence !== state.sequence) return;
+    const a = c.raycast, b = c.raster;
+    const n = (x) => (x === undefined ? "" : Number.isInteger(x) ? x.toLocaleString("en") : x.toFixed(3));
+    const rows = [
+      ["outer loop", "pixels", "triangles"],
+      ["rays cast (one per pixel)", n(a.rays), ""],
+      ["triangles submitted", "", n(b.triangles_in)],
+      ["culled / clipped", "", `${n(b.triangles_culled)} / ${n(b.triangles_clipped)}`],
+      ["triangles set up", "", n(b.triangles_setup)],
+      ["fragments tested (inside a triangle)", "", n(b.fragments_tested)],
+      ["fragments written (passed the depth test)", "", n(b.fragments_passed)],
+      ["depth-test failures", "", n(b.fragments_failed)],
+      ["pixels shaded (each once)", n(a.pixels_shaded), n(b.pixels_shaded)],
+      ["overdraw (written / shaded)", "", n(b.overdraw)],
+    ].map(([k, x, y]) => ({ cells: [k, x, y] }));
+    const box = $("counters");
+    box.replaceChildren(table(["", "ray caster", "rasterizer"], rows));
+    box.firstChild.dataset.counters = JSON.stringify({ raycast: a, raster: b });
+    box.append(el("p", `${n(c.pixels)} pixels, ${c.objects} objects, ${n(c.triangles)} triangles; ` +
+      `counted by the reference loops (server ${c.server_ms.toFixed(0)} ms):`, { class: "muted" }),
+      el("pre", `${c.commands.raycast}\n${c.commands.raster}`));
+    document.body.dataset.counted = String(sequence);
+  } catch (error) {
+    if (sequence === state.sequence) $("counters").replaceChildren(el("p", error.message, { class: "muted" }));
+  }
 }
 
 // ---- step through ----------------------------------------------------------------------

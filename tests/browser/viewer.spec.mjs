@@ -47,6 +47,11 @@ test("load, pick a scene, click a pixel: both panels agree with --explain --json
   await page.goto(url);
   let n = await rendered(page, 0);
   await expect(page.locator("#verdict")).toHaveText("the renderers agree");
+  // The cost counters: the numbers `--path reference --counters --json` prints.
+  await page.waitForFunction((k) => Number(document.body.dataset.counted || 0) >= k, n);
+  const counted = JSON.parse(await page.locator("#counters table").getAttribute("data-counters"));
+  expect(counted.raster).toEqual(cli(["raster", sceneFile, "--path", "reference", "--counters", "--json"]));
+  expect(counted.raycast).toEqual(cli(["raycast", sceneFile, "--robust", "--path", "reference", "--counters", "--json"]));
   await page.screenshot({ path: `${out}/viewer-images.png`, fullPage: false });
 
   await page.selectOption("#scene", "overlap");
