@@ -17,11 +17,13 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
 
 #include "app/commands.h"
+#include "app/gl_render.h"
 #include "app/render_cli.h"
 #include "app/web_assets.h"
 #include "common/error.h"
@@ -149,7 +151,7 @@ std::vector<SceneEntry> collect_scenes(const std::vector<std::string>& inputs, b
 // ---- requests ---------------------------------------------------------------------------
 
 // What a request asks for: both renders, one pixel explained, or one step of an algorithm.
-enum class Api { Render, Explain, Step, Counters };
+enum class Api { Render, Explain, Step, Counters, Gl };
 
 struct RenderRequest {
   const SceneEntry* scene = nullptr;
@@ -573,6 +575,36 @@ json counters_answer(const RenderRequest& r) {
           {"server_ms", ms_since(t0)}};
 }
 
+// Real OpenGL's image of the view (as `rayster gl` renders it, app/gl_render.h): the scene
+// and the shared options, never a mutation (those are the toolkit's deliberate mistakes).
+// One GL render at a time: each makes its own OSMesa context, and the driver is not asked to
+// run two at once.
+json gl_answer(const RenderRequest& r) {
+  if (!have_gl())
+    throw HttpError{404, "request: this build has no OpenGL (OSMesa); see docs/gl.md"};
+  const auto t0 = std::chrono::steady_clock::now();
+  const Job job = prepare_job(r);
+  const Frame frame(job.scene, job.base);
+  static std::mutex one_at_a_time;
+  GlRender gl;
+  try {
+    const std::lock_guard<std::mutex> lock(one_at_a_time);
+    gl = render_with_gl(frame, "gl");
+  } catch (const InputError& e) {
+    throw HttpError{400, e.what()};
+  }
+  const std::string scene = r.scene->command.empty() ? "" : " " + r.scene->command;
+  std::string command =
+      fmt::format("rayster gl{} --shading {} --size {}x{}", scene, to_string(job.base.shading),
+                  job.scene.image.width, job.scene.image.height);
+  if (job.base.cull == CullMode::Back) command += " --cull back";
+  return {{"renderer", gl.renderer},
+          {"version", gl.version},
+          {"image", png_data_url(compare::render_image(gl.fb))},
+          {"command", command + job.sets + " -o gl.png"},
+          {"server_ms", ms_since(t0)}};
+}
+
 // The page's controls need each scene's editable values, as loaded (defaults filled in).
 json scene_list(const std::vector<SceneEntry>& scenes) {
   json list = json::array();
@@ -620,6 +652,7 @@ json scene_list(const std::vector<SceneEntry>& scenes) {
                          {"expected", compare::to_string(m.expected)}});
   return {{"scenes", list},
           {"mutations", mutations},
+          {"gl", have_gl()},
           {"limits",
            {{"max_side", kServeMaxSide},
             {"max_pixels", kServeMaxPixels},
@@ -750,6 +783,7 @@ void run_serve(const ServeArgs& args) {
                   api == Api::Explain    ? explain_answer(r)
                   : api == Api::Step     ? step_answer(r)
                   : api == Api::Counters ? counters_answer(r)
+                  : api == Api::Gl       ? gl_answer(r)
                                          : render_answer(r));
       } catch (const HttpError& e) {
         send_error(res, e.status, e.message);
@@ -762,6 +796,7 @@ void run_serve(const ServeArgs& args) {
   server.Post("/api/explain", work(Api::Explain));
   server.Post("/api/step", work(Api::Step));
   server.Post("/api/counters", work(Api::Counters));
+  server.Post("/api/gl", work(Api::Gl));
 
   const int port = args.port == 0 ? server.bind_to_any_port(args.host)
                                   : (server.bind_to_port(args.host, args.port) ? args.port : -1);

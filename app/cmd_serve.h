@@ -11,6 +11,7 @@
 //   POST /api/step         one step of either algorithm (as raster/raycast --steps computes
 //                          it), and at the last step whether the image is the render's
 //   POST /api/counters     what each renderer did (--path reference --counters --json)
+//   POST /api/gl           real OpenGL's image (as `rayster gl`), when the build has it
 //
 // A request names a scene by its listed id, never by a path. Bad input is a 4xx with the
 // command line's one-line message ({"error": "..."}); more renders than the pool holds get a

@@ -413,3 +413,28 @@ TEST_CASE("rayster serve counts what each renderer did, as --counters --json doe
         400);
   CHECK(server.stop() == 0);
 }
+
+TEST_CASE("rayster serve renders real OpenGL's image when the build has it", "[serve]") {
+  Server server({scene("overlap.json")});
+  httplib::Client client("127.0.0.1", server.port());
+  const auto listing = client.Get("/api/scenes");
+  REQUIRE(listing);
+  const bool gl = json::parse(listing->body)["gl"].get<bool>();
+  const Answer a = post(server.port(), "/api/gl",
+                        json{{"scene", "overlap"}, {"size", "96x72"}, {"cull", "back"}});
+  if (!gl) {
+    CHECK(a.status == 404);
+    CHECK(a.body.value("error", "").find("no OpenGL") != std::string::npos);
+    return;
+  }
+  REQUIRE(a.status == 200);
+  CHECK_FALSE(a.body["renderer"].get<std::string>().empty());
+  CHECK(a.body["image"].get<std::string>().rfind("data:image/png;base64,", 0) == 0);
+  CHECK(a.body["command"].get<std::string>().find("rayster gl") == 0);
+  CHECK(a.body["command"].get<std::string>().find("--cull back") != std::string::npos);
+  const Answer bad =
+      post(server.port(), "/api/gl", json{{"scene", "overlap"}, {"set", {"/camera/near=-1"}}});
+  CHECK(bad.status == 400);
+  CHECK(bad.body.value("error", "").find("/camera/near") != std::string::npos);
+  CHECK(server.stop() == 0);
+}

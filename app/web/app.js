@@ -255,11 +255,13 @@ function pixelOf(event) {
 }
 
 function buildViews() {
+  if (state.listing.gl) VIEWS.splice(2, 0, ["gl", "real OpenGL"]);
   const box = $("images");
   box.replaceChildren();
   for (const [key, label] of VIEWS) {
     const view = document.createElement("div");
     view.className = "view";
+    view.dataset.view = key;
     const title = document.createElement("h3");
     title.textContent = label;
     const scroll = document.createElement("div");
@@ -295,7 +297,8 @@ async function render() {
     const answer = await post("/api/render", requestBody());
     if (sequence !== state.sequence) return;
     const images = {};
-    for (const [key] of VIEWS) images[key] = await loadImage(answer.images[key]);
+    for (const [key] of VIEWS) if (answer.images[key]) images[key] = await loadImage(answer.images[key]);
+    if (state.images.gl) images.gl = state.images.gl;  // until the new one arrives
     if (sequence !== state.sequence) return;
     state.result = answer;
     state.images = images;
@@ -305,6 +308,7 @@ async function render() {
     if (state.pixel) explain(...state.pixel);
     document.body.dataset.rendered = String(sequence);
     loadCounters(sequence);
+    if (state.listing.gl) loadGl(sequence);
     loadStep(Math.min(Number($("step-slider").value), stepCount(answer)));
   } catch (error) {
     if (sequence === state.sequence) showError(error.message);
@@ -340,6 +344,25 @@ function showResult(r) {
     text += `\n\nmutation ${r.mutation.name} (${r.mutation.renderer}): ${r.mutation.change}\n` +
       `expected: ${r.mutation.expected}; compare saw: ${r.mutation.observed}`;
   $("commands").textContent = text;
+}
+
+// ---- real OpenGL -----------------------------------------------------------------------
+
+// A third image, by OpenGL itself (OSMesa), asked for once the toolkit's images are shown.
+async function loadGl(sequence) {
+  const title = document.querySelector('.view[data-view="gl"] h3');
+  try {
+    const g = await post("/api/gl", requestBody());
+    const image = await loadImage(g.image);
+    if (sequence !== state.sequence) return;
+    state.images.gl = image;
+    title.textContent = `real OpenGL (${g.renderer}; ${g.server_ms.toFixed(0)} ms): ${g.command}`;
+    drawView("gl");
+    drawAB();
+    document.body.dataset.gl = String(sequence);
+  } catch (error) {
+    if (sequence === state.sequence) title.textContent = `real OpenGL: ${error.message}`;
+  }
 }
 
 // ---- cost counters ---------------------------------------------------------------------

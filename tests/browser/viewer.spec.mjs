@@ -53,6 +53,7 @@ test("load, pick a scene, click a pixel: both panels agree with --explain --json
   expect(counted.raster).toEqual(cli(["raster", sceneFile, "--path", "reference", "--counters", "--json"]));
   expect(counted.raycast).toEqual(cli(["raycast", sceneFile, "--robust", "--path", "reference", "--counters", "--json"]));
   await page.screenshot({ path: `${out}/viewer-images.png`, fullPage: false });
+  await page.locator("#counters").screenshot({ path: `${out}/viewer-counters.png` });
 
   await page.selectOption("#scene", "overlap");
   n = await rendered(page, n);
@@ -100,8 +101,11 @@ test("changing the shading changes the image", async ({ page }) => {
     return Array.from(c.getContext("2d").getImageData(0, 0, c.width, c.height).data);
   });
   const phong = await pixels();
+  const t0 = Date.now();
   await page.selectOption("#shading", "flat");
   n = await rendered(page, n);
+  // A measurement for docs/performance.md, not an assertion (the machine may be loaded).
+  console.log(`browser: shading change to images shown ${Date.now() - t0} ms`);
   const flat = await pixels();
   expect(flat.length).toBe(phong.length);
   let differing = 0;
@@ -109,6 +113,30 @@ test("changing the shading changes the image", async ({ page }) => {
   expect(differing).toBeGreaterThan(1000);
   await expect(page.locator("#commands")).toContainText("rayster raster");
   await expect(page.locator("#commands")).toContainText("--shading flat");
+  // Real OpenGL's image (when the build has it): the pixels `rayster gl` writes.
+  if (await page.evaluate(() => Boolean(document.querySelector('canvas[data-view="gl"]')))) {
+    await page.waitForFunction((k) => Number(document.body.dataset.gl || 0) >= k, n);
+    execFileSync(rayster, ["gl", sceneFile, "--shading", "flat", "-q", "-o", `${out}/gl-cli.png`]);
+    const png = "data:image/png;base64," + fs.readFileSync(`${out}/gl-cli.png`).toString("base64");
+    const differ = await page.evaluate(async (src) => {
+      const image = new Image();
+      image.src = src;
+      await image.decode();
+      const c = document.createElement("canvas");
+      c.width = image.width;
+      c.height = image.height;
+      const ctx = c.getContext("2d");
+      ctx.drawImage(image, 0, 0);
+      const a = ctx.getImageData(0, 0, c.width, c.height).data;
+      const g = document.querySelector('canvas[data-view="gl"]');
+      if (g.width !== c.width || g.height !== c.height) return -1;
+      const b = g.getContext("2d").getImageData(0, 0, g.width, g.height).data;
+      let n = 0;
+      for (let i = 0; i < a.length; i += 4) if (a[i] !== b[i] || a[i + 1] !== b[i + 1] || a[i + 2] !== b[i + 2]) ++n;
+      return n;
+    }, png);
+    expect(differ).toBe(0);
+  }
   // A/B wipe between the ray caster and the classes map.
   await page.selectOption("#view-b", "classes");
   await page.locator(".ab").screenshot({ path: `${out}/viewer-ab.png` });
