@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 #include <httplib.h>
 #include <pthread.h>
+#include <sys/socket.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -798,8 +799,20 @@ void run_serve(const ServeArgs& args) {
   server.Post("/api/counters", work(Api::Counters));
   server.Post("/api/gl", work(Api::Gl));
 
-  const int port = args.port == 0 ? server.bind_to_any_port(args.host)
-                                  : (server.bind_to_port(args.host, args.port) ? args.port : -1);
+  // Debian's libcpp-httplib is a compiled library that listens with a queue of 5 pending
+  // connections (CPPHTTPLIB_LISTEN_BACKLOG, fixed when it was built). A class's burst of
+  // requests overflows it: the kernel drops the connections' first packets, and a client whose
+  // request is retransmitted too late finds the connection closed by the server's read
+  // timeout. The socket hook sees the socket before it is bound; once it is, listen() again
+  // with the system's longest queue (Linux lets listen() change a listening socket's queue).
+  int listening = -1;
+  server.set_socket_options([&listening](socket_t sock) {
+    httplib::default_socket_options(sock);
+    listening = sock;
+  });
+  int port = args.port == 0 ? server.bind_to_any_port(args.host)
+                            : (server.bind_to_port(args.host, args.port) ? args.port : -1);
+  if (port >= 0 && ::listen(listening, SOMAXCONN) != 0) port = -1;
   if (port < 0)
     throw InputError("", "--host/--port",
                      fmt::format("cannot listen on {}:{} (in use, or not an address of this "
