@@ -12,23 +12,34 @@
 //   per-pixel + worst the per-pixel colour map (absdiff, maxchan) and the worst pixels
 //   per-term          re-shading both hit buffers term by term (scene mode only)
 //   maps              building every map image in memory (no PNG encoding, no files)
+//   read              reading the two AOV sets back from EXR files (file mode's first step)
+//   write             write_report: every map made and encoded as PNG, both reports
+//
+// `--json` prints one document with the stages a `rayster compare` goes through in order
+// (read, classify, statistics, maps, write) and every part above.
 #include <fmt/core.h>
+#include <tbb/parallel_invoke.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "app/bench_scenes.h"
 #include "app/commands.h"
 #include "app/render_cli.h"
+#include "common/image_io.h"
 #include "common/scene_loader.h"
 #include "compare/compare.h"
 #include "compare/geometry.h"
 #include "compare/maps.h"
 #include "compare/render_both.h"
+#include "compare/report.h"
 
 namespace rayster::app {
 
@@ -41,6 +52,7 @@ struct BenchCompareArgs {
   std::string shading = "phong";
   int repeat = 20;
   int threads = 0;
+  bool json = false;
 };
 
 struct Timing {
@@ -127,6 +139,82 @@ void run_bench_compare(const BenchCompareArgs& args) {
   const Timing map_terms =
       measure(slow, [&] { (void)compare::terms_grid(td, classes, compare::HeatScale{}, tol, f); });
 
+  // The files' part: the AOV sets read back from EXR (both at once, as file mode does), and
+  // the whole report written into a scratch folder.
+  namespace fs = std::filesystem;
+  const fs::path scratch =
+      fs::temp_directory_path() / fmt::format("rayster-bench-compare-{}", getpid());
+  fs::create_directories(scratch);
+  const std::string exr_a = (scratch / "a.exr").string(), exr_b = (scratch / "b.exr").string();
+  write_exr(pair.raycast, exr_a);
+  write_exr(pair.raster, exr_b);
+  const Timing read = measure(slow, [&] {
+    tbb::parallel_invoke([&] { (void)read_exr(exr_a); }, [&] { (void)read_exr(exr_b); });
+  });
+  compare::CompareInput in;
+  in.mode = "scene";
+  in.a = {"ray caster", "", &pair.raycast, pair.raycast_frame.get(), &pair.raycast_hits, ""};
+  in.b = {"rasterizer", "", &pair.raster, pair.raster_frame.get(), &pair.raster_hits, ""};
+  in.geometry = pair.raycast_frame.get();
+  in.threads = t;
+  const compare::CompareResult result = compare::run_compare(in);
+  const Timing write =
+      measure(slow, [&] { (void)compare::write_report(in, result, scratch.string()); });
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+
+  auto timing_json = [](const Timing& tm) {
+    return nlohmann::json{{"best_ms", tm.best}, {"median_ms", tm.median}, {"cpu_ms", tm.cpu}};
+  };
+  auto sum = [](std::initializer_list<Timing> parts) {
+    Timing s;
+    for (const Timing& p : parts) {
+      s.best += p.best;
+      s.median += p.median;
+      s.cpu += p.cpu;
+    }
+    return s;
+  };
+  if (args.json) {
+    const Timing statistics = sum({stats, worst, terms});
+    const Timing maps = sum({map_renders, map_classes, map_depth, map_color, map_terms});
+    const nlohmann::json doc = {
+        {"benchmark", "compare"},
+        {"scene", !args.generated.empty()   ? args.generated
+                  : args.scene_path.empty() ? "default"
+                                            : args.scene_path},
+        {"width", size.x},
+        {"height", size.y},
+        {"shading", args.shading},
+        {"threads", t},
+        {"repeat", n},
+        {"repeat_slow", slow},
+        {"stages",
+         {{"read", timing_json(read)},
+          {"classify", timing_json(classify)},
+          {"statistics", timing_json(statistics)},
+          {"maps", timing_json(maps)},
+          {"write", timing_json(write)}}},
+        {"parts",
+         {{"classify_scene", timing_json(classify)},
+          {"classify_no_scene", timing_json(classify_plain)},
+          {"color_stats", timing_json(stats)},
+          {"core", timing_json(core)},
+          {"per_pixel_and_worst", timing_json(worst)},
+          {"terms", timing_json(terms)},
+          {"map_renders", timing_json(map_renders)},
+          {"map_classes", timing_json(map_classes)},
+          {"map_depth", timing_json(map_depth)},
+          {"map_color", timing_json(map_color)},
+          {"map_terms", timing_json(map_terms)},
+          {"read", timing_json(read)},
+          {"write", timing_json(write)}}},
+        {"note",
+         "statistics = colour stats + per-pixel map and worst pixels + per-term re-shading; maps "
+         "= the five maps built in memory; write = write_report (maps, PNG encoding, reports)"}};
+    fmt::print("{}\n", doc.dump(2));
+    return;
+  }
   fmt::print(
       "rayster bench compare: {} at {}x{}, {} shading, {} runs (slow parts {}), threads {}\n",
       !args.generated.empty()   ? args.generated
@@ -157,6 +245,8 @@ void run_bench_compare(const BenchCompareArgs& args) {
   row("map: depth difference", map_depth);
   row("map: colour difference", map_color);
   row("map: per-term grid", map_terms);
+  row("read: both EXR files", read);
+  row("write: write_report (maps, PNGs, reports)", write);
   fmt::print("  budget: core under 50 ms at 1280x720: {}\n",
              core.median < 50.0 ? "met" : "NOT MET");
 }
@@ -181,6 +271,7 @@ void add_bench_compare_command(CLI::App& bench) {
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", args->json, "One JSON document on stdout (the stages and every part)");
   cmd->callback([args] { run_bench_compare(*args); });
 }
 

@@ -24,11 +24,14 @@
 // Exit code 0 when the renders agree within compare/tolerances.h, 1 when they do not, 2 for
 // bad input (nothing is rendered or written then).
 #include <fmt/core.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -119,8 +122,11 @@ std::string render_command(const char* renderer, const std::string& scene_path,
   throw ExitStatus{compare::kExitDisagree};
 }
 
-void finish(const CompareArgs& args, const compare::CompareInput& in) {
+// `pending`: files still being written (scene mode's EXRs), waited for before the report.
+void finish(const CompareArgs& args, const compare::CompareInput& in,
+            tbb::task_group* pending = nullptr) {
   const compare::CompareResult r = compare::run_compare(in);
+  if (pending) pending->wait();
   const std::string report = compare::write_report(in, r, args.out);
   if (!args.quiet) fmt::print("{}", compare::summary_text(in, r, report));
   if (!r.agree) exit_disagree();
@@ -206,8 +212,10 @@ void run_scene_mode(const CompareArgs& args) {
   prepare_output_folder(args.out);
   const compare::MutatedOptions options = compare::apply(mutation, base, raster::RasterOptions{});
   const compare::RenderedPair pair = compare::render_both(scene, options);
-  write_exr(pair.raycast, (fs::path(args.out) / "raycast.exr").string());
-  write_exr(pair.raster, (fs::path(args.out) / "raster.exr").string());
+  // The AOV files are written while the compare runs (each EXR encodes on one thread).
+  tbb::task_group exrs;
+  exrs.run([&] { write_exr(pair.raycast, (fs::path(args.out) / "raycast.exr").string()); });
+  exrs.run([&] { write_exr(pair.raster, (fs::path(args.out) / "raster.exr").string()); });
 
   const int w = scene.image.width, h = scene.image.height;
   const std::string shading = to_string(base.shading);
@@ -240,11 +248,12 @@ void run_scene_mode(const CompareArgs& args) {
     in.b.source +=
         mutation->renderer == "raster" ? fmt::format("  [mutation {}]", mutation->name) : "";
   in.geometry = pair.raycast_frame.get();
-  if (!gl) return finish(args, in);
+  if (!gl) return finish(args, in, &exrs);
 
   // Three renders, three pairs: ours as always in --out, each of ours against OpenGL beside it.
-  write_exr(gl->fb, (fs::path(args.out) / "gl.exr").string());
+  exrs.run([&] { write_exr(gl->fb, (fs::path(args.out) / "gl.exr").string()); });
   const compare::CompareResult r = compare::run_compare(in);
+  exrs.wait();
   const std::string report = compare::write_report(in, r, args.out);
   if (!args.quiet) fmt::print("{}", compare::summary_text(in, r, report));
   // "OpenGL (llvmpipe)": the implementation's name without its details (the report has them).
@@ -302,8 +311,29 @@ void run_file_mode(const CompareArgs& args) {
   const std::string& path_a = args.inputs[0];
   const std::string& path_b = args.inputs[1];
   if (args.out.empty()) throw InputError("", "--out", "an output folder is required (--out DIR)");
-  const Framebuffer a = read_exr(path_a);
-  const Framebuffer b = read_exr(path_b);
+  // Both files at once: OpenEXR decodes one file on few threads.
+  // When both are bad, the first file's error is the one reported, as before.
+  std::optional<Framebuffer> read_a, read_b;
+  std::exception_ptr error_a, error_b;
+  tbb::parallel_invoke(
+      [&] {
+        try {
+          read_a.emplace(read_exr(path_a));
+        } catch (...) {
+          error_a = std::current_exception();
+        }
+      },
+      [&] {
+        try {
+          read_b.emplace(read_exr(path_b));
+        } catch (...) {
+          error_b = std::current_exception();
+        }
+      });
+  if (error_a) std::rethrow_exception(error_a);
+  if (error_b) std::rethrow_exception(error_b);
+  const Framebuffer& a = *read_a;
+  const Framebuffer& b = *read_b;
   if (a.width != b.width || a.height != b.height)
     throw InputError(path_b, "",
                      fmt::format("is {}x{} but {} is {}x{}: the AOVs must be the same size",

@@ -12,6 +12,7 @@
 
 #include "common/error.h"
 #include "common/hit.h"
+#include "common/tiles.h"
 
 namespace rayster {
 
@@ -64,9 +65,15 @@ void write_image(const OIIO::ImageBuf& image, const std::string& path) {
   write_atomically(path, [&](const std::string& tmp) { write_imagebuf(image, tmp); });
 }
 
-void write_png(const Framebuffer& fb, const std::string& path) {
+void set_fast_png(OIIO::ImageSpec& spec) {
+  spec.attribute("png:compressionLevel", 1);
+  spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
+}
+
+void write_png(const Framebuffer& fb, const std::string& path, bool fast) {
   OIIO::ImageSpec spec(fb.width, fb.height, 3, OIIO::TypeDesc::UINT8);
-  OIIO::ImageBuf image(spec);
+  if (fast) set_fast_png(spec);
+  OIIO::ImageBuf image(spec, OIIO::InitializePixels::No);
   auto* pixels = static_cast<std::uint8_t*>(image.localpixels());
   for (std::size_t i = 0; i < fb.pixel_count(); ++i) {
     for (int c = 0; c < 3; ++c) pixels[3 * i + c] = to_8bit(fb.color[i][c]);
@@ -130,14 +137,17 @@ Framebuffer read_exr(const std::string& path) {
   Framebuffer fb(spec.width, spec.height, vec3(0.0f));
   const int nc = spec.nchannels;
   const auto* px = static_cast<const float*>(image.localpixels());
-  for (std::size_t i = 0; i < fb.pixel_count(); ++i) {
-    const float* p = px + std::size_t(nc) * i;
-    fb.color[i] = vec4(p[channel[0]], p[channel[1]], p[channel[2]], p[channel[3]]);
-    fb.z[i] = p[channel[4]];
-    fb.object_id[i] = id_from_float(p[channel[5]]);
-    fb.prim_id[i] = id_from_float(p[channel[6]]);
-    fb.normal[i] = vec3(p[channel[7]], p[channel[8]], p[channel[9]]);
-  }
+  const std::size_t w = std::size_t(spec.width);
+  parallel_for_index(std::size_t(spec.height), 0, [&](std::size_t row) {
+    for (std::size_t i = row * w; i < (row + 1) * w; ++i) {
+      const float* p = px + std::size_t(nc) * i;
+      fb.color[i] = vec4(p[channel[0]], p[channel[1]], p[channel[2]], p[channel[3]]);
+      fb.z[i] = p[channel[4]];
+      fb.object_id[i] = id_from_float(p[channel[5]]);
+      fb.prim_id[i] = id_from_float(p[channel[6]]);
+      fb.normal[i] = vec3(p[channel[7]], p[channel[8]], p[channel[9]]);
+    }
+  });
   return fb;
 }
 

@@ -16,8 +16,14 @@ namespace rayster {
 // round(clamp(c) * 255), as a fixed-function framebuffer stores a colour (docs/conventions.md).
 std::uint8_t to_8bit(float c);
 
-// The colour as an 8-bit RGB PNG.
-void write_png(const Framebuffer& fb, const std::string& path);
+// PNG encoding for images written on every run of an interactive tool (compare's maps and
+// renders, the viewer): zlib level 1 and no row filter instead of libpng's level 6 with
+// adaptive filtering; same pixels, files about 1.5x larger, encoding several times cheaper
+// (docs/performance.md, "Compare").
+void set_fast_png(OIIO::ImageSpec& spec);
+
+// The colour as an 8-bit RGB PNG (`fast`: set_fast_png).
+void write_png(const Framebuffer& fb, const std::string& path, bool fast = false);
 // All AOVs as a float OpenEXR file with channels R G B A Z objectID primID N.x N.y N.z
 // (IDs stored as float, exact below 2^24; background -1).
 void write_exr(const Framebuffer& fb, const std::string& path);

@@ -217,9 +217,12 @@ ImageBuf side_by_side(const std::vector<ImageBuf>& images, const std::vector<std
 }
 
 ImageBuf class_layer(const Framebuffer& base, const Classification& classes) {
+  return class_layer(render_image(base), classes);
+}
+
+ImageBuf class_layer(const ImageBuf& render, const Classification& classes) {
   // The dimmed render, opaque, under an overlay that is transparent where the pixel agrees.
-  ImageBuf under = render_image(base);
-  IBA::mul(under, under, kDim);
+  ImageBuf under = IBA::mul(render, kDim);
   under = IBA::channels(under, 4, {0, 1, 2, -1}, {0.0f, 0.0f, 0.0f, 1.0f}, {"R", "G", "B", "A"});
   under.specmod().alpha_channel = 3;
   ImageBuf overlay(OIIO::ImageSpec(classes.width, classes.height, 4, OIIO::TypeDesc::FLOAT));
@@ -459,10 +462,11 @@ ImageBuf crop_panels(const std::vector<ImageBuf>& panels, const std::vector<std:
   return stack({&head, &row});
 }
 
-void write_map(const ImageBuf& image, const std::string& path) {
-  ImageBuf out = IBA::copy(image, OIIO::TypeDesc::UINT8);
-  if (out.has_error()) throw std::runtime_error(out.geterror());
-  write_image(out, path);
+void write_map(ImageBuf image, const std::string& path) {
+  // Converted to 8 bits as the file is written, without an 8-bit copy in memory.
+  image.set_write_format(OIIO::TypeDesc::UINT8);
+  set_fast_png(image.specmod());
+  write_image(image, path);
 }
 
 }  // namespace rayster::compare

@@ -39,6 +39,8 @@ OIIO::ImageBuf side_by_side(const std::vector<OIIO::ImageBuf>& images,
 
 // The classes over the render of `base`, dimmed (no legend).
 OIIO::ImageBuf class_layer(const Framebuffer& base, const Classification& classes);
+// ... over `render` (render_image of a), made once for several maps.
+OIIO::ImageBuf class_layer(const OIIO::ImageBuf& render, const Classification& classes);
 // ... with a legend: the colour and count of every kind present in the image.
 OIIO::ImageBuf with_class_legend(const OIIO::ImageBuf& layer, const Classification& classes,
                                  int font_size);
@@ -79,7 +81,7 @@ OIIO::ImageBuf crop_panels(const std::vector<OIIO::ImageBuf>& panels,
                            const std::vector<std::string>& labels, ivec2 p,
                            const std::string& title, int font_size);
 
-// As an 8-bit PNG, atomically (common/image_io.h).
-void write_map(const OIIO::ImageBuf& image, const std::string& path);
+// As an 8-bit PNG, atomically, encoded for speed (common/image_io.h, set_fast_png).
+void write_map(OIIO::ImageBuf image, const std::string& path);
 
 }  // namespace rayster::compare

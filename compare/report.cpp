@@ -3,6 +3,9 @@
 #include <OpenImageIO/oiioversion.h>
 #include <embree3/rtcore_config.h>
 #include <fmt/core.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <cmath>
 #include <filesystem>
@@ -407,47 +410,82 @@ pre{background:#eee;padding:.4em .6em;overflow-x:auto;margin:.2em 0}
 
 }  // namespace
 
+namespace {
+
+// Every image of the report. Each is made and encoded in its own task (OpenImageIO encodes a
+// PNG on one thread); the crops wait for the layers they are cut from.
+void write_images(const CompareInput& in, const CompareResult& r, const fs::path& out,
+                  const Tolerances& tol) {
+  std::error_code ec;
+  const int f = font_size_for(r.classes.height);
+  auto path = [&](const std::string& name) { return (out / name).string(); };
+  const HeatScale scale = HeatScale::from_option(in.color_scale);
+  if (!r.terms) fs::remove(out / "terms.png", ec);  // not from an earlier scene-mode run
+
+  OIIO::ImageBuf ra, rb, classes, heat;
+  tbb::task_group images;
+  auto finish = [&] {
+    try {
+      images.wait();
+    } catch (...) {
+      // The first failure is the one reported.
+    }
+  };
+  try {
+    images.run([&] { write_png(*in.a.fb, path("a.png"), true); });
+    images.run([&] { write_png(*in.b.fb, path("b.png"), true); });
+    images.run([&] { write_map(depth_difference_map(r.classes, tol, f), path("depth_diff.png")); });
+    images.run([&] {
+      write_map(color_difference_map(r.color, r.classes, scale, tol, f), path("color_diff.png"));
+    });
+    if (r.terms)
+      images.run(
+          [&] { write_map(terms_grid(*r.terms, r.classes, scale, tol, f), path("terms.png")); });
+    tbb::parallel_invoke([&] { ra = render_image(*in.a.fb); }, [&] { rb = render_image(*in.b.fb); },
+                         [&] { classes = class_layer(*in.a.fb, r.classes); },
+                         [&] { heat = heat_layer(r.color.per_pixel, 0, scale, r.classes); });
+  } catch (...) {
+    images.cancel();
+    finish();
+    throw;
+  }
+  images.run([&] {
+    write_map(side_by_side({ra, rb},
+                           {fmt::format("a: {}", in.a.label), fmt::format("b: {}", in.b.label)}, f),
+              path("renders.png"));
+  });
+  images.run([&] { write_map(with_class_legend(classes, r.classes, f), path("classes.png")); });
+
+  // Crops: a, b, classes and the colour difference (on the map's scale) around each pixel.
+  const std::vector<OIIO::ImageBuf> panels{ra, rb, classes, heat};
+  const std::vector<std::string> labels{"a: " + in.a.label, "b: " + in.b.label, "classes",
+                                        "colour diff"};
+  for (std::size_t k = 0; k < r.worst.size(); ++k) {
+    images.run([&, k] {
+      const WorstPixel& w = r.worst[k];
+      write_map(
+          crop_panels(panels, labels, w.p, fmt::format("({}, {}): {}", w.p.x, w.p.y, w.why), f),
+          path(crop_file(k)));
+    });
+  }
+  images.wait();
+  // Crops from an earlier run into the same folder would be listed nowhere: remove them.
+  for (std::size_t k = r.worst.size(); fs::exists(out / crop_file(k), ec); ++k)
+    fs::remove(out / crop_file(k), ec);
+}
+
+}  // namespace
+
 std::string write_report(const CompareInput& in, const CompareResult& r, const std::string& dir,
                          const Tolerances& tol) {
   const fs::path out(dir);
   std::error_code ec;
   fs::create_directories(out / "crops", ec);
-  const int f = font_size_for(r.classes.height);
-  auto path = [&](const std::string& name) { return (out / name).string(); };
-
-  write_png(*in.a.fb, path("a.png"));
-  write_png(*in.b.fb, path("b.png"));
-  const OIIO::ImageBuf ra = render_image(*in.a.fb), rb = render_image(*in.b.fb);
-  write_map(side_by_side({ra, rb},
-                         {fmt::format("a: {}", in.a.label), fmt::format("b: {}", in.b.label)}, f),
-            path("renders.png"));
-  const OIIO::ImageBuf classes = class_layer(*in.a.fb, r.classes);
-  write_map(with_class_legend(classes, r.classes, f), path("classes.png"));
-  write_map(depth_difference_map(r.classes, tol, f), path("depth_diff.png"));
-  const HeatScale scale = HeatScale::from_option(in.color_scale);
-  write_map(color_difference_map(r.color, r.classes, scale, tol, f), path("color_diff.png"));
-  if (r.terms) {
-    write_map(terms_grid(*r.terms, r.classes, scale, tol, f), path("terms.png"));
-  } else {
-    fs::remove(out / "terms.png", ec);  // not from an earlier scene-mode run into the same folder
-  }
-
-  // Crops: a, b, classes and the colour difference (on the map's scale) around each pixel.
-  const std::vector<OIIO::ImageBuf> panels{ra, rb, classes,
-                                           heat_layer(r.color.per_pixel, 0, scale, r.classes)};
-  const std::vector<std::string> labels{"a: " + in.a.label, "b: " + in.b.label, "classes",
-                                        "colour diff"};
-  for (std::size_t k = 0; k < r.worst.size(); ++k) {
-    const WorstPixel& w = r.worst[k];
-    write_map(crop_panels(panels, labels, w.p, fmt::format("({}, {}): {}", w.p.x, w.p.y, w.why), f),
-              path(crop_file(k)));
-  }
-  // Crops from an earlier run into the same folder would be listed nowhere: remove them.
-  for (std::size_t k = r.worst.size(); fs::exists(out / crop_file(k), ec); ++k)
-    fs::remove(out / crop_file(k), ec);
-
-  write_text(path("report.json"), report_json(in, r, tol).dump(2) + "\n");
-  const std::string html = path("report.html");
+  tbb::task_arena arena(in.threads > 0 ? in.threads : tbb::task_arena::automatic);
+  arena.execute([&] { write_images(in, r, out, tol); });
+  // The reports last: a page never points at an image that is not there yet.
+  write_text((out / "report.json").string(), report_json(in, r, tol).dump(2) + "\n");
+  const std::string html = (out / "report.html").string();
   write_text(html, html_page(in, r, tol, r.terms.has_value()));
   return html;
 }
