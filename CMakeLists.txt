@@ -118,7 +118,8 @@ install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 # The Debian package: `cpack -G DEB` in the build folder makes rayster_VERSION_ARCH.deb, whose
 # Depends dpkg-shlibdeps computes from the libraries the program links (Embree, TBB,
-# OpenImageIO, fmt, OSMesa, ...), so `apt-get install ./rayster_*.deb` pulls them in.
+# OpenImageIO, fmt, ...; OSMesa, which it opens at run time, is added by name), so
+# `apt-get install ./rayster_*.deb` pulls them in.
 # tests/check_package.cmake builds and checks it (label package).
 set(CPACK_PACKAGE_NAME rayster)
 set(CPACK_PACKAGE_VENDOR "Rayster")
@@ -134,4 +135,8 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# libOSMesa is opened with dlopen (gl/gl_api.h), so dpkg-shlibdeps does not see it: named here.
+if(RAYSTER_HAVE_GL)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6")
+endif()
 include(CPack)

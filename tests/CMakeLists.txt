@@ -51,6 +51,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/grading.cmake)
 # OpenGL agrees with the rasterizer on every scene (only with OSMesa).
 if(RAYSTER_HAVE_GL)
   include(${CMAKE_CURRENT_SOURCE_DIR}/gl_agreement.cmake)
+  # Start-up: libOSMesa (and LLVM) only in the commands that use real OpenGL.
+  add_test(NAME "only the OpenGL commands load libOSMesa"
+           COMMAND ${CMAKE_COMMAND} -DRAYSTER=$<TARGET_FILE:rayster>
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gl_lazy -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_gl_lazy.cmake)
+  set_tests_properties("only the OpenGL commands load libOSMesa" PROPERTIES LABELS gl)
 endif()
 
 # `rayster raycast --warped` against both renderers (tests/warped.cmake).
