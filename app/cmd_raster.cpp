@@ -65,9 +65,6 @@ void run_raster(RasterArgs& args) {
   raster::RasterOptions options;
   options.depth_test = !args.no_depth_test;
   options.order = parse_order(args.order);
-  if (args.render.explain_pixel && options.order.kind != raster::DrawOrder::Submission)
-    throw InputError("", "--order",
-                     "cannot be combined with --explain, which follows the submission order");
   raster::StepsOptions steps{args.steps, args.every};
   if (args.every_given && args.steps.empty())
     throw InputError("", "--every", "goes with --steps DIR");

@@ -123,17 +123,22 @@ std::string to_string(const Order& order) {
 }
 
 // lecture 05: the drawing order, one permutation of the submission order
-void order_bins(FrameGeometry& g, const Order& order) {
-  g.position.clear();
-  if (order.kind == DrawOrder::Submission) return;
-  const std::size_t n = g.triangle_count;
-  std::vector<std::uint32_t> drawn(n);  // drawn[k]: the submission index drawn k-th
+std::vector<std::uint32_t> drawing_order(std::size_t triangles, const Order& order) {
+  std::vector<std::uint32_t> drawn(triangles);  // drawn[k]: the submission index drawn k-th
   std::iota(drawn.begin(), drawn.end(), 0u);
   if (order.kind == DrawOrder::Reverse) std::reverse(drawn.begin(), drawn.end());
   if (order.kind == DrawOrder::Shuffle) {
     std::mt19937_64 random(order.seed);
     std::shuffle(drawn.begin(), drawn.end(), random);
   }
+  return drawn;
+}
+
+void order_bins(FrameGeometry& g, const Order& order) {
+  g.position.clear();
+  if (order.kind == DrawOrder::Submission) return;
+  const std::size_t n = g.triangle_count;
+  const std::vector<std::uint32_t> drawn = drawing_order(n, order);
   g.position.resize(n);
   for (std::size_t k = 0; k < n; ++k) g.position[drawn[k]] = std::uint32_t(k);
   Bins& bins = g.bins;

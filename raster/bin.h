@@ -91,6 +91,10 @@ double signed_area2(const std::array<WindowVertex, 3>& v);
 // side x side pixels (at most kBinTileSize; RasterOptions::bin_size).
 void bin_frame(const Frame& frame, FrameGeometry& g, int side = kBinTileSize);
 
+// --order: the submission indices (object by object, primID by primID, counted over the whole
+// frame) of `triangles` triangles in the order they are drawn. Both paths draw in this order.
+std::vector<std::uint32_t> drawing_order(std::size_t triangles, const Order& order);
+
 // --order: puts every bin in the drawing order `order` asks for (a permutation of the
 // submission order, the same in every bin; a clipped triangle's pieces stay together).
 // Submission order leaves the bins as bin_frame made them. The one place the order changes.

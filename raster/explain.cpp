@@ -3,12 +3,14 @@
 
 #include <fmt/core.h>
 
+#include <cstring>
 #include <memory>
 
 #include "common/error.h"
 #include "raster/assemble.h"
 #include "raster/bin.h"
 #include "raster/raster.h"
+#include "raster/reference.h"
 #include "raster/viewport.h"
 #include "raster/zbuffer.h"
 
@@ -59,72 +61,74 @@ RasterExplanation explain_pixel(const Frame& frame, const RasterOptions& options
   e.tile = tile_of(pixel.x, pixel.y, width, height);
   const Interpolation interp = frame.options.interp;
   const GuardBand band = guard_band(frame.camera);
+  std::vector<std::size_t> first_triangle;  // per object: its first submission index
+  for (std::size_t o = 0, n = 0; o < frame.objects.size(); n += frame.objects[o++].triangle_count())
+    first_triangle.push_back(n);
 
-  // The pixel's tile as the render draws it, but fed only the triangles whose bounding box
-  // covers the pixel: no other triangle can change this pixel's z-buffer entry.
-  auto state = std::make_unique<TileState>();
-  state->clear(e.tile);  // Z-buffer[i, j] <- FAR
-  const int here = state->local_index(pixel.x, pixel.y);
-  std::vector<std::pair<std::size_t, int>> owner;  // drawn id -> (triangle, piece)
-
-  std::size_t sequence = 0;
-  for (std::size_t o = 0; o < frame.objects.size(); ++o) {
-    const std::size_t n = frame.objects[o].triangle_count();
-    for (std::size_t p = 0; p < n; ++p, ++sequence) {
-      const TriangleRef ref{std::int32_t(o), std::int32_t(p)};
-      std::array<WindowTriangle, kMaxPolygonVertices - 2> fan;
-      const ClippedPolygon polygon = clip_to_window(frame, band, ref, fan);  // stages 2-5
-      TriangleAtPixel t;
-      for (int i = 0; i < polygon.triangle_count(); ++i) {
-        if (!pixel_bounds(fan[i].v, width, height).contains(pixel.x, pixel.y)) continue;
-        PieceAtPixel piece;
-        piece.piece = i;
-        piece.window = fan[i];
-        piece.setup = setup_triangle(fan[i], options.fill_rule, interp, width, height);  // 6
-        t.pieces.push_back(piece);
-      }
-      if (t.pieces.empty()) continue;
-      t.sequence = sequence;
-      t.ref = ref;
-      t.polygon = polygon;
-      fill_spaces(frame, t);
-      t.culled = is_culled(frame, ref);
-      const std::size_t index = e.triangles.size();
-      for (PieceAtPixel& piece : t.pieces) {
-        const TriangleSetup& s = piece.setup;
-        if (s.degenerate) continue;
-        piece.fragment = probe_fragment(s, pixel.x, pixel.y);  // stage 8 at the pixel
-        const double sum = piece.fragment.e[0] + piece.fragment.e[1] + piece.fragment.e[2];
-        for (int k = 0; k < 3; ++k) piece.screen_weights[k] = piece.fragment.e[k] / sum;
-        for (int j = 0; j < 3; ++j)
-          for (int k = 0; k < 3; ++k)
-            piece.affine_weights[j] += piece.screen_weights[k] * piece.window.v[k].weights[j];
-        piece.hit = resolve_hit(resolve_setup(s), interp, pixel.x, pixel.y);  // stage 10
-        if (t.culled) continue;
-        // Stages 8-9 for real, on the tile: what the z-buffer held, and what the test did.
-        piece.tested = piece.fragment.covered;
-        piece.stored_depth = state->depth[here];
-        const std::int32_t before = state->winner[here];
-        if (before >= 0) piece.stored_winner = owner[std::size_t(before)].first;
-        const auto id = std::int32_t(state->drawn.size());
-        state->drawn.push_back(resolve_setup(s));
-        owner.push_back({index, piece.piece});
-        rasterize_in_tile(s, id, *state, options);
-        piece.passed = state->winner[here] == id;
-      }
-      e.triangles.push_back(std::move(t));
+  // raster/reference.cpp's loop at this one pixel: only the triangles whose bounding box covers
+  // it can change its z-buffer entry, so only they are followed.
+  float zbuffer = kDepthClear;  // Z-buffer[i, j] <- FAR
+  std::optional<ResolveSetup> winner;
+  for (const TriangleRef ref : triangles_in_drawing_order(frame, options.order)) {
+    std::array<WindowTriangle, kMaxPolygonVertices - 2> fan;
+    const ClippedPolygon polygon = clip_to_window(frame, band, ref, fan);  // stages 2-5
+    TriangleAtPixel t;
+    for (int i = 0; i < polygon.triangle_count(); ++i) {
+      if (!pixel_bounds(fan[i].v, width, height).contains(pixel.x, pixel.y)) continue;
+      PieceAtPixel piece;
+      piece.piece = i;
+      piece.window = fan[i];
+      piece.setup = setup_triangle(fan[i], options.fill_rule, interp, width, height);  // 6
+      t.pieces.push_back(piece);
     }
+    if (t.pieces.empty()) continue;
+    t.sequence = first_triangle[std::size_t(ref.object)] + std::size_t(ref.prim);
+    t.ref = ref;
+    t.polygon = polygon;
+    fill_spaces(frame, t);
+    t.culled = is_culled(frame, ref);
+    const std::size_t index = e.triangles.size();
+    for (PieceAtPixel& piece : t.pieces) {
+      const TriangleSetup& s = piece.setup;
+      if (s.degenerate) continue;
+      const PixelPlanes planes = pixel_planes(s);
+      piece.fragment = fragment_at(planes, pixel.x, pixel.y);  // the edge functions, z
+      piece.dzdx = planes.dzdx;
+      piece.dzdy = planes.dzdy;
+      piece.z_right_stepped = piece.fragment.z + planes.dzdx;
+      piece.z_right_direct =
+          plane_at_pixel(planes.z, planes.dzdx, planes.dzdy, pixel.x + 1, pixel.y);
+      const double sum = piece.fragment.e[0] + piece.fragment.e[1] + piece.fragment.e[2];
+      for (int k = 0; k < 3; ++k) piece.screen_weights[k] = piece.fragment.e[k] / sum;
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k)
+          piece.affine_weights[j] += piece.screen_weights[k] * piece.window.v[k].weights[j];
+      piece.hit = resolve_hit(resolve_setup(s), interp, pixel.x, pixel.y);  // stage 10
+      if (t.culled) continue;
+      // The depth test against what this pixel's z-buffer entry holds at that moment.
+      piece.tested = piece.fragment.covered;
+      piece.stored_depth = zbuffer;
+      if (winner) piece.stored_winner = e.winner;
+      if (!piece.tested) continue;
+      piece.passed = !options.depth_test || depth_test_passes(piece.fragment.depth, zbuffer);
+      if (!piece.passed) continue;
+      zbuffer = piece.fragment.depth;  // Z-buffer[i, j] <- z; Framebuffer[i, j] <- this one
+      winner = resolve_setup(s);
+      e.winner = index;
+      e.winner_piece = piece.piece;
+    }
+    e.triangles.push_back(std::move(t));
   }
 
-  e.final_depth = state->depth[here];
-  if (const std::int32_t w = state->winner[here]; w >= 0) {
-    e.winner = owner[std::size_t(w)].first;
-    e.winner_piece = owner[std::size_t(w)].second;
-    e.hit = resolve_hit(state->drawn[std::size_t(w)], interp, pixel.x, pixel.y);
+  e.final_depth = zbuffer;
+  if (winner) e.hit = resolve_hit(*winner, interp, pixel.x, pixel.y);
+  // The full render (through the path --path chose), to show the explanation is its decision.
+  if (frame.options.path == RenderPath::Reference) {
+    e.render_hit = rasterize_reference(frame, options).at(pixel.x, pixel.y);
+  } else {
+    Rasterizer renderer(options);
+    e.render_hit = renderer.rasterize(frame).at(pixel.x, pixel.y);
   }
-  // The full render, to show the explanation is the render's own decision.
-  Rasterizer renderer(options);
-  e.render_hit = renderer.rasterize(frame).at(pixel.x, pixel.y);
   e.matches_render = same_hit(e.hit, e.render_hit);
   if (!e.hit.background()) e.shading = explain_shading(frame, e.hit);
   return e;
@@ -167,6 +171,18 @@ std::string edge_verdict(const EdgeFunction& edge, double e, bool inside, FillRu
                      inside ? "inside" : "outside");
 }
 
+// Whether stepping one pixel right gives the plane's own value (in double, and as the
+// z-buffer's float): the rounding of the two sums may differ in the last bit of a double.
+std::string stepping_verdict(double stepped, double direct) {
+  if (stepped == direct) return "equal";
+  std::int64_t a = 0, b = 0;
+  std::memcpy(&a, &stepped, sizeof a);
+  std::memcpy(&b, &direct, sizeof b);
+  const std::int64_t ulps = a > b ? a - b : b - a;
+  return fmt::format("{} ulp(s) of a double apart (rounding), {} as z-buffer floats", ulps,
+                     float(stepped) == float(direct) ? "equal" : "different");
+}
+
 std::string vec3s(const std::array<vec3, 3>& v) {
   return fmt::format("{}  {}  {}", to_string(v[0]), to_string(v[1]), to_string(v[2]));
 }
@@ -201,13 +217,14 @@ std::string to_string(const RasterExplanation& e, const Frame& frame) {
            ? "  depth test GL_LESS on window depth in [0, 1], cleared to 1 (the seed's "
              "\"z > Z-buffer\" with z flipped)\n"
            : "  no depth test (--no-depth-test): every fragment is drawn, the last one wins\n";
-  s += fmt::format(
-      "  tile [{}, {}) x [{}, {}): edge functions and z step from its first pixel "
-      "centre ({}, {})\n",
-      e.tile.x0, e.tile.x1, e.tile.y0, e.tile.y1, e.tile.x0 + 0.5, e.tile.y0 + 0.5);
+  s += "  the loop of raster/reference.cpp; edge functions and z are planes evaluated from the "
+       "image's first pixel centre (0.5, 0.5): v(x, y) = (v0 + y dv/dy) + x dv/dx\n";
   s += fmt::format("  Z-buffer[{}, {}] <- 1 (FAR)\n", e.pixel.x, e.pixel.y);
-  s += fmt::format("{} triangle(s) have a bounding box covering the pixel, in submission order:\n",
-                   e.triangles.size());
+  s += fmt::format("{} triangle(s) have a bounding box covering the pixel, in {}:\n",
+                   e.triangles.size(),
+                   e.options.order.kind == DrawOrder::Submission
+                       ? std::string("submission order")
+                       : "drawing order " + to_string(e.options.order));
 
   for (std::size_t i = 0; i < e.triangles.size(); ++i) {
     const TriangleAtPixel& t = e.triangles[i];
@@ -263,6 +280,11 @@ std::string to_string(const RasterExplanation& e, const Frame& frame) {
       s += fmt::format(
           "    depth: window z {:.9g} (z-buffer float {:.9g}), eye depth 1/(1/w) = {:.9g}\n",
           p.fragment.z, p.fragment.depth, p.hit.depth);
+      s += fmt::format(
+          "    z plane: dz/dx = {:.9g}, dz/dy = {:.9g} per pixel\n"
+          "      one pixel right: z + dz/dx = {:.17g}, the plane at ({}, {}) = {:.17g}: {}\n",
+          p.dzdx, p.dzdy, p.z_right_stepped, e.pixel.x + 1, e.pixel.y, p.z_right_direct,
+          stepping_verdict(p.z_right_stepped, p.z_right_direct));
       if (!p.tested) continue;
       const std::string stored =
           p.stored_winner ? fmt::format("{:.9g}, from [{}]", p.stored_depth, *p.stored_winner + 1)
@@ -337,6 +359,12 @@ json to_json(const RasterExplanation& e, const Frame& frame) {
         jp["window_depth"] = p.fragment.z;
         jp["zbuffer_depth"] = p.fragment.depth;
         jp["eye_depth"] = p.hit.depth;
+        jp["z_plane"] = {{"dzdx", p.dzdx},
+                         {"dzdy", p.dzdy},
+                         {"right_stepped", p.z_right_stepped},
+                         {"right_direct", p.z_right_direct},
+                         {"equal", p.z_right_stepped == p.z_right_direct},
+                         {"equal_as_float", float(p.z_right_stepped) == float(p.z_right_direct)}};
         if (p.tested) {
           jp["depth_test"] = {
               {"stored", p.stored_depth},
@@ -366,6 +394,8 @@ json to_json(const RasterExplanation& e, const Frame& frame) {
     return {{"object", h.object}, {"prim", h.prim}, {"depth", h.depth}, {"b1", h.b1}, {"b2", h.b2}};
   };
   json j = {{"renderer", "raster"},
+            {"loop", "raster/reference.cpp"},
+            {"order", to_string(e.options.order)},
             {"pixel", {e.pixel.x, e.pixel.y}},
             {"centre", {e.pixel.x + 0.5, e.pixel.y + 0.5}},
             {"image", {frame.width(), frame.height()}},

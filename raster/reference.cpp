@@ -22,6 +22,32 @@
 
 namespace rayster::raster {
 
+// lecture 05: the three edge functions at the pixel centre, with the fill rule
+// lecture 05: z computed from the plane (one pixel right adds dz/dx, one row down dz/dy)
+PixelFragment fragment_at(const PixelPlanes& p, int x, int y) {
+  PixelFragment f;
+  f.covered = true;
+  for (int k = 0; k < 3; ++k) {
+    f.e[k] = plane_at_pixel(p.e[k], p.dedx[k], p.dedy[k], x, y);
+    f.inside_edge[k] = f.e[k] > 0.0 || (f.e[k] == 0.0 && p.owns_ties[k]);
+    f.covered = f.covered && f.inside_edge[k];
+  }
+  f.z = plane_at_pixel(p.z, p.dzdx, p.dzdy, x, y);
+  f.depth = float(f.z);
+  return f;
+}
+
+std::vector<TriangleRef> triangles_in_drawing_order(const Frame& frame, const Order& order) {
+  std::vector<TriangleRef> submitted;  // object by object, primID by primID
+  for (std::size_t object = 0; object < frame.objects.size(); ++object)
+    for (std::size_t prim = 0; prim < frame.objects[object].triangle_count(); ++prim)
+      submitted.push_back({std::int32_t(object), std::int32_t(prim)});
+  std::vector<TriangleRef> drawn;
+  for (const std::uint32_t i : drawing_order(submitted.size(), order))
+    drawn.push_back(submitted[i]);
+  return drawn;
+}
+
 HitBuffer rasterize_reference(const Frame& frame, const RasterOptions& options,
                               RenderCounters* counters) {
   const int width = frame.width(), height = frame.height();
@@ -32,51 +58,43 @@ HitBuffer rasterize_reference(const Frame& frame, const RasterOptions& options,
   std::vector<float> zbuffer(std::size_t(width) * std::size_t(height), kDepthClear);
   HitBuffer hits(width, height);  // every pixel the background
 
-  // lecture 04: for each triangle A (in submission order: object by object, primID by primID)
-  for (std::size_t object = 0; object < frame.objects.size(); ++object) {
-    for (std::size_t prim = 0; prim < frame.objects[object].triangle_count(); ++prim) {
-      const TriangleRef ref{std::int32_t(object), std::int32_t(prim)};
-      ++count.triangles_in;
-      if (is_culled(frame, ref)) {  // stage 2: --cull back
-        ++count.triangles_culled;
-        continue;
-      }
-      // Stages 2-5: assemble, clip, divide, viewport; a clipped triangle is a fan of pieces.
-      std::array<WindowTriangle, kMaxPolygonVertices - 2> pieces;
-      const ClippedPolygon polygon = clip_to_window(frame, band, ref, pieces);
-      if (polygon.count == 0 || polygon.clipped) ++count.triangles_clipped;
-      for (int piece = 0; piece < polygon.triangle_count(); ++piece) {
-        const TriangleSetup s = setup_triangle(pieces[std::size_t(piece)], options.fill_rule,
-                                               frame.options.interp, width, height);  // stage 6
-        if (s.degenerate) continue;
-        ++count.triangles_setup;
-        const PixelPlanes p = pixel_planes(s);
-        const ResolveSetup winner = resolve_setup(s);
+  // lecture 04: for each triangle A (in submission order unless --order says otherwise)
+  for (const TriangleRef ref : triangles_in_drawing_order(frame, options.order)) {
+    ++count.triangles_in;
+    if (is_culled(frame, ref)) {  // stage 2: --cull back
+      ++count.triangles_culled;
+      continue;
+    }
+    // Stages 2-5: assemble, clip, divide, viewport; a clipped triangle is a fan of pieces.
+    std::array<WindowTriangle, kMaxPolygonVertices - 2> pieces;
+    const ClippedPolygon polygon = clip_to_window(frame, band, ref, pieces);
+    if (polygon.count == 0 || polygon.clipped) ++count.triangles_clipped;
+    for (int piece = 0; piece < polygon.triangle_count(); ++piece) {
+      const TriangleSetup s = setup_triangle(pieces[std::size_t(piece)], options.fill_rule,
+                                             frame.options.interp, width, height);  // stage 6
+      if (s.degenerate) continue;
+      ++count.triangles_setup;
+      const PixelPlanes p = pixel_planes(s);
+      const ResolveSetup winner = resolve_setup(s);
 
-        // lecture 04: for every pixel in A (the pixels of its bounding box)
-        for (int y = s.bounds.y0; y <= s.bounds.y1; ++y) {
-          for (int x = s.bounds.x0; x <= s.bounds.x1; ++x) {
-            // lecture 05: the three edge functions at the pixel centre, with the fill rule
-            bool inside = true;
-            for (int k = 0; k < 3; ++k) {
-              const double e = plane_at_pixel(p.e[k], p.dedx[k], p.dedy[k], x, y);
-              inside = inside && (e > 0.0 || (e == 0.0 && p.owns_ties[k]));
-            }
-            if (!inside) continue;
-            ++count.fragments_tested;
-            // lecture 04: compute depth z of A at (i, j), from the plane
-            const float z = float(plane_at_pixel(p.z, p.dzdx, p.dzdy, x, y));
-            // lecture 04: the z-buffer test (GL_LESS: "if z > Z-buffer[i, j]" with z flipped)
-            float& stored = zbuffer[std::size_t(y) * std::size_t(width) + std::size_t(x)];
-            if (options.depth_test && !depth_test_passes(z, stored)) {
-              ++count.fragments_failed;
-              continue;
-            }
-            // lecture 04: Z-buffer[i, j] <- z; Framebuffer[i, j] <- (this triangle's Hit)
-            stored = z;
-            hits.set(x, y, resolve_hit(winner, frame.options.interp, x, y));  // stage 10
-            ++count.fragments_passed;
+      // lecture 04: for every pixel in A (the pixels of its bounding box)
+      for (int y = s.bounds.y0; y <= s.bounds.y1; ++y) {
+        for (int x = s.bounds.x0; x <= s.bounds.x1; ++x) {
+          // lecture 04: compute depth z of A at (i, j) (if the pixel centre is inside A)
+          const PixelFragment f = fragment_at(p, x, y);
+          if (!f.covered) continue;
+          const float z = f.depth;
+          ++count.fragments_tested;
+          // lecture 04: the z-buffer test (GL_LESS: "if z > Z-buffer[i, j]" with z flipped)
+          float& stored = zbuffer[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+          if (options.depth_test && !depth_test_passes(z, stored)) {
+            ++count.fragments_failed;
+            continue;
           }
+          // lecture 04: Z-buffer[i, j] <- z; Framebuffer[i, j] <- (this triangle's Hit)
+          stored = z;
+          hits.set(x, y, resolve_hit(winner, frame.options.interp, x, y));  // stage 10
+          ++count.fragments_passed;
         }
       }
     }

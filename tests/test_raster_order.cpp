@@ -16,6 +16,7 @@
 #include "common/frame.h"
 #include "common/image_io.h"
 #include "common/scene_loader.h"
+#include "raster/explain.h"
 #include "raster/raster.h"
 #include "raster/steps.h"
 #include "tests/cli_support.h"
@@ -169,15 +170,35 @@ TEST_CASE("rayster raster --order and --profile on the command line", "[raster][
   const Run rc = run_rayster(dir, "raycast \"" + scene + "\" --profile 0");
   CHECK(rc.exit_code == 0);
   CHECK(line_count(rc.out) == fb.width + 1);
-  for (const char* bad :
-       {"raster --order sideways -o b.png", "raster --order shuffle:x -o b.png",
-        "raster --size 64x48 --profile 48", "raster --profile -1", "raster --profile row",
-        "raster --profile 3 --explain 1,1", "raster --order reverse --explain 1,1"}) {
+  for (const char* bad : {"raster --order sideways -o b.png", "raster --order shuffle:x -o b.png",
+                          "raster --size 64x48 --profile 48", "raster --profile -1",
+                          "raster --profile row", "raster --profile 3 --explain 1,1"}) {
     INFO(bad);
     const Run r = run_rayster(dir, bad);
     CHECK(r.exit_code == 2);
     CHECK(line_count(r.err) == 1);
   }
+}
+
+TEST_CASE("explain follows --order: the same winner, the triangles met in drawing order",
+          "[raster][order]") {
+  // At this pixel of overlap.json the cube's front face and the sphere both cover it; in
+  // reverse order the sphere is met first, and the winner is the same.
+  const Scene scene = load_scene(std::string(RAYSTER_SOURCE_DIR) + "/scenes/overlap.json");
+  const Frame frame = make_frame(scene, RenderOptions{});
+  const raster::RasterExplanation submitted = raster::explain_pixel(frame, {}, {160, 120});
+  raster::RasterOptions reverse;
+  reverse.order = kReverse;
+  const raster::RasterExplanation reversed = raster::explain_pixel(frame, reverse, {160, 120});
+  REQUIRE(submitted.triangles.size() == reversed.triangles.size());
+  REQUIRE(submitted.triangles.size() > 2);
+  for (std::size_t i = 1; i < reversed.triangles.size(); ++i)
+    CHECK(reversed.triangles[i - 1].sequence > reversed.triangles[i].sequence);
+  CHECK(reversed.matches_render);
+  CHECK(submitted.hit.object == reversed.hit.object);
+  CHECK(submitted.hit.prim == reversed.hit.prim);
+  CHECK(submitted.final_depth == reversed.final_depth);
+  CHECK(raster::to_string(reversed, frame).find("in drawing order reverse") != std::string::npos);
 }
 
 TEST_CASE("steps masks show each step's passed and failed fragments and steps.gif has every step",

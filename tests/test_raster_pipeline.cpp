@@ -3,8 +3,10 @@
 #include <tbb/global_control.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <random>
 
 #include "common/error.h"
@@ -13,6 +15,8 @@
 #include "common/scene_loader.h"
 #include "raster/explain.h"
 #include "raster/raster.h"
+#include "raster/rasterize.h"
+#include "raster/reference.h"
 #include "raster/steps.h"
 
 using namespace rayster;
@@ -151,6 +155,44 @@ TEST_CASE("explain reports the render's own winner and Hit", "[raster]") {
     CHECK(j.contains("winner"));
     CHECK(!raster::to_string(e, frame).empty());
   }
+}
+
+TEST_CASE("explain walks the reference loop and shows the z plane stepping", "[raster]") {
+  const Scene scene = crowded_scene();
+  const Frame frame = make_frame(scene, RenderOptions{});
+  std::size_t fragments = 0;
+  for (const ivec2 pixel : {ivec2(150, 100), ivec2(120, 90), ivec2(200, 140)}) {
+    const raster::RasterExplanation e = raster::explain_pixel(frame, {}, pixel);
+    for (const auto& t : e.triangles) {
+      for (const auto& p : t.pieces) {
+        if (p.setup.degenerate) continue;
+        // The numbers are the reference loop's own, and the fast kernel's (probe_fragment).
+        const raster::PixelPlanes planes = raster::pixel_planes(p.setup);
+        const raster::PixelFragment f = raster::fragment_at(planes, pixel.x, pixel.y);
+        const raster::FragmentProbe probe = raster::probe_fragment(p.setup, pixel.x, pixel.y);
+        CHECK(p.fragment.covered == f.covered);
+        CHECK(p.fragment.covered == probe.covered);
+        CHECK(p.fragment.depth == probe.depth);
+        for (int k = 0; k < 3; ++k) CHECK(p.fragment.e[k] == probe.e[k]);
+        fragments += f.covered;
+        // One pixel right adds dz/dx: the stepped value and the plane's agree to rounding
+        // (one double's last bits), and are the same float, what the z-buffer stores.
+        CHECK(p.dzdx == planes.dzdx);
+        CHECK(p.dzdy == planes.dzdy);
+        CHECK(p.z_right_stepped == p.fragment.z + p.dzdx);
+        CHECK(p.z_right_direct ==
+              raster::plane_at_pixel(planes.z, planes.dzdx, planes.dzdy, pixel.x + 1, pixel.y));
+        CHECK(std::abs(p.z_right_stepped - p.z_right_direct) <=
+              4 * std::numeric_limits<double>::epsilon());
+        CHECK(float(p.z_right_stepped) == float(p.z_right_direct));
+      }
+    }
+    const nlohmann::json j = raster::to_json(e, frame);
+    CHECK(j["loop"] == "raster/reference.cpp");
+    CHECK(j["triangles"][0]["pieces"][0].contains("z_plane"));
+    CHECK(j.contains("tile"));  // kept for the viewer
+  }
+  CHECK(fragments > 3);
 }
 
 TEST_CASE("explain refuses a pixel outside the image", "[raster]") {

@@ -77,6 +77,29 @@ TEST_CASE("the reference z-buffer loop gives the fast loop's hits bit for bit on
   }
 }
 
+TEST_CASE("the reference loop honours --order: the fast loop's hits in every order",
+          "[raster][reference][order]") {
+  // Without the depth test the last triangle drawn wins, so the order shows in most pixels;
+  // with it, only where two fragments tie. Either way both loops must agree bit for bit.
+  for (const char* name : {"overlap.json", "interpenetrating.json", "warp_row.json"}) {
+    const Scene scene = scene_at(std::string(RAYSTER_SOURCE_DIR) + "/scenes/" + name, 203, 117);
+    const Frame frame = make_frame(scene, RenderOptions{});
+    for (const bool depth_test : {true, false}) {
+      RasterOptions submission;
+      submission.depth_test = depth_test;
+      const HitBuffer in_submission = rasterize_reference(frame, submission);
+      for (const Order order : {Order{DrawOrder::Reverse, 0}, Order{DrawOrder::Shuffle, 5}}) {
+        INFO(name << " " << to_string(order) << (depth_test ? "" : " --no-depth-test"));
+        RasterOptions options = submission;
+        options.order = order;
+        const HitBuffer reference = rasterize_reference(frame, options);
+        CHECK(differing_pixels(reference, rasterize(frame, options)) == 0);
+        if (!depth_test) CHECK(differing_pixels(reference, in_submission) > 100);
+      }
+    }
+  }
+}
+
 TEST_CASE("the fast loop's image does not depend on its bin size", "[raster][reference]") {
   for (const char* name : {"zfight.json", "interpenetrating.json", "dense_mesh.json",
                            "near_crossing.json", "teapot.json"}) {
