@@ -1,6 +1,6 @@
 // cmd_raycast.cpp: `rayster raycast [SCENE] -o OUT.png [--aov OUT.exr] [--shading ...]
 // [--size WxH] [--threads N] [--cull none|back] [--robust] [--terms OUT.exr]
-// [--path fast|reference] [--counters [--json]] [--warped | --explain X,Y [--json]]
+// [--path fast|reference] [--counters [--json]] [--warped] [--explain X,Y [--json]]
 // [--steps DIR [--every N]]`.
 //
 // The shared work (options, scene, outputs) is app/render_cli.h's; this file only builds the
@@ -38,14 +38,6 @@ struct RaycastArgs {
 
 // --warped: the scene warped into NDC and cast with parallel rays (raycast/warped.h).
 void run_warped(RaycastArgs& args) {
-  // The explainer follows the slide's pinhole ray in world space; in warped space there is no
-  // such ray, so the combination is refused rather than explaining a computation that did not
-  // run (docs/raycast.md, "Warped space").
-  if (!args.render.explain.empty())
-    throw InputError("", "--explain",
-                     "cannot be combined with --warped: explain the pixel with the perspective "
-                     "caster (rayster raycast --explain X,Y) or the rasterizer (rayster raster "
-                     "--explain X,Y), which --warped agrees with");
   if (args.render.path != "fast" || args.render.counters)
     throw InputError("", args.render.counters ? "--counters" : "--path",
                      "cannot be combined with --warped (the warped caster has one path)");
@@ -57,12 +49,21 @@ void run_warped(RaycastArgs& args) {
   if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
   const Frame frame = make_frame(scene, args.render.options);
   const raycast::WarpedScene warped(frame, raycast::render_scene_options(frame, args.robust));
-  if (!args.render.quiet)
+  if (!args.render.quiet && !args.render.json)
     fmt::print(
         "warped into NDC: {} triangles whole, {} clipped at the near plane, {} dropped "
         "(nearer than near), {} culled; {} pieces cast with parallel rays\n",
         warped.triangles_kept(), warped.triangles_clipped(), warped.triangles_dropped(),
         warped.triangles_culled(), warped.piece_count());
+  if (args.render.explain_pixel) {
+    const raycast::RayExplanation e =
+        raycast::explain_pixel(warped, *args.render.explain_pixel, args.robust);
+    if (args.render.json)
+      fmt::print("{}\n", raycast::to_json(e, frame).dump(2));
+    else
+      fmt::print("{}", raycast::to_string(e, frame));
+    if (args.render.output.empty() && args.terms.empty()) return;
+  }
   raycast::RaycastOptions options;
   options.robust = args.robust;
   options.progress = !args.render.quiet;
@@ -148,10 +149,11 @@ void add_raycast_command(CLI::App& app) {
   cmd->add_option("--terms", args->terms,
                   "Also write the lighting equation's terms (emission, global ambient, per light "
                   "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)");
-  cmd->add_flag("--warped", args->warped,
-                "Warp the scene into NDC (the projective transform, near-clipped before the "
-                "divide) and cast parallel rays there, one per pixel centre (seed: \"warp all of "
-                "space so that all the rays are parallel\"); cannot be combined with --explain");
+  cmd->add_flag(
+      "--warped", args->warped,
+      "Warp the scene into NDC (the projective transform, near-clipped before the "
+      "divide) and cast parallel rays there, one per pixel centre (seed: \"warp all of "
+      "space so that all the rays are parallel\"); with --explain, the parallel ray explained");
   cmd->add_option("--steps", args->steps,
                   "Write the image after every tile (or every N) to this folder, in the order the "
                   "render hands its tiles out, plus steps.gif");

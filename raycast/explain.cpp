@@ -43,14 +43,9 @@ void record_and_continue(const RTCFilterFunctionNArguments* args) {
   }
 }
 
-// Every crossing of `ray`, in increasing t, ties broken by (objectID, primID).
-std::vector<Crossing> all_crossings(const Frame& frame, const Ray& ray, bool robust) {
-  EmbreeSceneOptions options;
-  options.robust = robust;
-  options.context_filter = true;
-  options.threads = frame.options.threads;
-  const EmbreeScene recording_scene(frame, options);
-
+// Every candidate Embree proposes for `ray` in `scene` (built with the context-filter flag):
+// geomID, primID, t, u, v as Embree reports them.
+std::vector<Crossing> record_crossings(RTCScene scene, const Ray& ray) {
   std::vector<Crossing> found;
   RecordingContext context;
   rtcInitIntersectContext(&context.embree);
@@ -72,9 +67,13 @@ std::vector<Crossing> all_crossings(const Frame& frame, const Ray& ray, bool rob
   rayhit.ray.flags = 0;
   rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(recording_scene.handle(), &context.embree, &rayhit);
+  rtcIntersect1(scene, &context.embree, &rayhit);
   check_embree_error("tracing the explain ray");
+  return found;
+}
 
+// The crossings in increasing t, ties broken by (objectID, primID), each triangle once.
+std::vector<Crossing> sorted_crossings(const Frame& frame, std::vector<Crossing> found) {
   std::sort(found.begin(), found.end(), [](const Crossing& a, const Crossing& b) {
     if (a.t != b.t) return a.t < b.t;
     if (a.object != b.object) return a.object < b.object;
@@ -93,18 +92,58 @@ std::vector<Crossing> all_crossings(const Frame& frame, const Ray& ray, bool rob
   return crossings;
 }
 
+// Every crossing of `ray`, in increasing t, ties broken by (objectID, primID).
+std::vector<Crossing> all_crossings(const Frame& frame, const Ray& ray, bool robust) {
+  EmbreeSceneOptions options;
+  options.robust = robust;
+  options.context_filter = true;
+  options.threads = frame.options.threads;
+  const EmbreeScene recording_scene(frame, options);
+  return sorted_crossings(frame, record_crossings(recording_scene.handle(), ray));
+}
+
+// The same in warped space: each candidate (a piece of a warped triangle) named by its original
+// triangle, with the eye depth and perspective-correct weights the warped render computes.
+std::vector<Crossing> all_warped_crossings(const Frame& frame, const Ray& ray, bool robust) {
+  EmbreeSceneOptions options;
+  options.robust = robust;
+  options.context_filter = true;
+  options.threads = frame.options.threads;
+  const WarpedScene recording_scene(frame, options);  // no culling: back faces are listed
+  std::vector<Crossing> found = record_crossings(recording_scene.handle(), ray);
+  for (Crossing& c : found) {
+    const Hit hit = recording_scene.hit(unsigned(c.object), unsigned(c.prim), c.b1, c.b2);
+    c.t_ndc = c.t;
+    c.t = hit.depth;
+    c.prim = hit.prim;
+    c.b1 = hit.b1;
+    c.b2 = hit.b2;
+  }
+  return sorted_crossings(frame, std::move(found));
+}
+
 // The render's hit for `pixel`: the whole tile around it traced exactly as the render traces
 // it (same packets), so even a tie on a shared edge comes out as in the image.
-Hit render_hit(const EmbreeScene& scene, ivec2 pixel) {
-  const Frame& frame = scene.frame();
+template <class Trace>
+Hit render_hit(const Frame& frame, ivec2 pixel, Trace trace) {
   for (const Tile& tile : make_tiles(frame.width(), frame.height(), kRaycastTileSize)) {
     if (pixel.x < tile.x0 || pixel.x >= tile.x1 || pixel.y < tile.y0 || pixel.y >= tile.y1)
       continue;
     HitBuffer hits(frame.width(), frame.height());
-    trace_tile(scene, tile, hits);
+    trace(tile, hits);
     return hits.at(pixel.x, pixel.y);
   }
   return Hit{};
+}
+
+void check_pixel(const Frame& frame, ivec2 pixel) {
+  if (pixel.x < 0 || pixel.y < 0 || pixel.x >= frame.width() || pixel.y >= frame.height()) {
+    throw InputError(
+        "", "--explain",
+        fmt::format("pixel ({}, {}) is outside the {}x{} image (x in [0, {}], y in [0, {}])",
+                    pixel.x, pixel.y, frame.width(), frame.height(), frame.width() - 1,
+                    frame.height() - 1));
+  }
 }
 
 bool same_depth(float a, float b) {
@@ -124,22 +163,19 @@ std::string indent(const std::string& text, const std::string& prefix) {
 
 }  // namespace
 
-// lecture 01: every crossing along the ray, then the nearest
-RayExplanation explain_pixel(const EmbreeScene& scene, ivec2 pixel) {
-  const Frame& frame = scene.frame();
-  if (pixel.x < 0 || pixel.y < 0 || pixel.x >= frame.width() || pixel.y >= frame.height()) {
-    throw InputError(
-        "", "--explain",
-        fmt::format("pixel ({}, {}) is outside the {}x{} image (x in [0, {}], y in [0, {}])",
-                    pixel.x, pixel.y, frame.width(), frame.height(), frame.width() - 1,
-                    frame.height() - 1));
+namespace {
+
+// Steps 2 (object by object) and 3 once the crossings and the render's hit are known.
+void select_nearest(RayExplanation& e, const Frame& frame) {
+  // ... object by object, the ones the ray misses too.
+  for (std::size_t o = 0; o < frame.objects.size(); ++o) {
+    ObjectOnRay object;
+    object.object = std::int32_t(o);
+    object.triangles = frame.objects[o].triangle_count();
+    for (std::size_t i = 0; i < e.crossings.size(); ++i)
+      if (e.crossings[i].object == object.object) object.crossings.push_back(i);
+    e.objects.push_back(object);
   }
-  RayExplanation e;
-  e.pixel = pixel;
-  // 1. Send ray from eye through pixel centre.
-  e.ray = cast_ray(frame, pixel.x, pixel.y);
-  // 2. Intersect ray with each object.
-  e.crossings = all_crossings(frame, e.ray, scene.options().robust);
   // 3. Select nearest intersection: the first crossing the render may keep...
   for (std::size_t i = 0; i < e.crossings.size(); ++i) {
     if (!e.crossings[i].culled) {
@@ -148,7 +184,6 @@ RayExplanation explain_pixel(const EmbreeScene& scene, ivec2 pixel) {
     }
   }
   // ... which must be the render's own hit (or, on a shared edge, one at the same depth).
-  e.render_hit = render_hit(scene, pixel);
   if (e.render_hit.background()) {
     e.matches_render = !e.nearest;
   } else {
@@ -172,6 +207,40 @@ RayExplanation explain_pixel(const EmbreeScene& scene, ivec2 pixel) {
     }
   }
   if (!e.render_hit.background()) e.shading = explain_shading(frame, e.render_hit);
+}
+
+}  // namespace
+
+// lecture 01: every crossing along the ray, then the nearest
+RayExplanation explain_pixel(const EmbreeScene& scene, ivec2 pixel) {
+  const Frame& frame = scene.frame();
+  check_pixel(frame, pixel);
+  RayExplanation e;
+  e.pixel = pixel;
+  // 1. Send ray from eye through pixel centre.
+  e.ray = cast_ray(frame, pixel.x, pixel.y);
+  // 2. Intersect ray with each object.
+  e.crossings = all_crossings(frame, e.ray, scene.options().robust);
+  e.render_hit = render_hit(
+      frame, pixel, [&](const Tile& tile, HitBuffer& hits) { trace_tile(scene, tile, hits); });
+  select_nearest(e, frame);
+  return e;
+}
+
+RayExplanation explain_pixel(const WarpedScene& scene, ivec2 pixel, bool robust) {
+  const Frame& frame = scene.frame();
+  check_pixel(frame, pixel);
+  RayExplanation e;
+  e.pixel = pixel;
+  e.warped = true;
+  // 1. Send a parallel ray through the pixel centre, in NDC.
+  e.ray = warped_ray(frame, pixel.x, pixel.y);
+  // 2. Intersect it with each warped object.
+  e.crossings = all_warped_crossings(frame, e.ray, robust);
+  e.render_hit = render_hit(frame, pixel, [&](const Tile& tile, HitBuffer& hits) {
+    trace_tile_warped(scene, tile, hits);
+  });
+  select_nearest(e, frame);
   return e;
 }
 
@@ -185,20 +254,38 @@ std::string to_string(const RayExplanation& e, const Frame& frame) {
                    rayster::to_string(frame.options.shading),
                    rayster::to_string(frame.options.cull));
 
-  s += "1. Send ray from eye through pixel centre\n";
-  s += fmt::format("   pixel centre   ({}, {})  image coordinates, y down from the top\n",
-                   e.pixel.x + 0.5f, e.pixel.y + 0.5f);
-  s += fmt::format("   origin         {}\n", rayster::to_string(e.ray.origin));
-  s += "                  world space: the eye point (COP), C\n";
-  s += fmt::format("   direction      {}\n", rayster::to_string(e.ray.direction));
-  s += "                  world space, scaled so that its component along the view axis is 1:\n"
-       "                  the ray parameter t is the eye depth\n";
-  s += fmt::format("   tnear          {}  = near: nothing nearer than the near plane counts\n",
-                   e.ray.tnear);
-  s += fmt::format("   tfar           {}  = far: nothing beyond the far plane counts\n\n",
-                   e.ray.tfar);
+  if (e.warped) {
+    s += "1. Send a parallel ray through the pixel centre (--warped: space warped into NDC)\n";
+    s += fmt::format("   pixel centre   ({}, {})  image coordinates, y down from the top\n",
+                     e.pixel.x + 0.5f, e.pixel.y + 0.5f);
+    s += fmt::format("   origin         {}\n", rayster::to_string(e.ray.origin));
+    s += "                  NDC: the pixel centre through the inverse viewport, on the near "
+         "plane z_ndc = -1\n";
+    s += fmt::format("   direction      {}\n", rayster::to_string(e.ray.direction));
+    s += "                  +z_ndc for every pixel: after the warp the eye is at infinity and "
+         "all rays are parallel\n";
+    s += fmt::format(
+        "   t              [{}, {}]  from the near plane to the far plane z_ndc = 1\n\n",
+        e.ray.tnear, e.ray.tfar);
+    s += "2. Intersect ray with each (warped) object\n";
+    s += "   t below is the eye depth, from the warped hit's 1/w (t_ndc = z_ndc + 1 is the ray's "
+         "own parameter; both give the same order)\n";
+  } else {
+    s += "1. Send ray from eye through pixel centre\n";
+    s += fmt::format("   pixel centre   ({}, {})  image coordinates, y down from the top\n",
+                     e.pixel.x + 0.5f, e.pixel.y + 0.5f);
+    s += fmt::format("   origin         {}\n", rayster::to_string(e.ray.origin));
+    s += "                  world space: the eye point (COP), C\n";
+    s += fmt::format("   direction      {}\n", rayster::to_string(e.ray.direction));
+    s += "                  world space, scaled so that its component along the view axis is 1:\n"
+         "                  the ray parameter t is the eye depth\n";
+    s += fmt::format("   tnear          {}  = near: nothing nearer than the near plane counts\n",
+                     e.ray.tnear);
+    s += fmt::format("   tfar           {}  = far: nothing beyond the far plane counts\n\n",
+                     e.ray.tfar);
 
-  s += "2. Intersect ray with each object\n";
+    s += "2. Intersect ray with each object\n";
+  }
   if (e.crossings.empty()) {
     s += "   The ray crosses no surface between near and far.\n\n";
   } else {
@@ -217,9 +304,28 @@ std::string to_string(const RayExplanation& e, const Frame& frame) {
                        object_label(frame, c.object), c.prim, c.b1, c.b2,
                        c.front_facing ? "front" : "back", note);
     }
-    s += "   (b1, b2: the barycentric weights of the triangle's vertices 1 and 2, Embree's u, v;\n"
-         "    front: the vertices run counter-clockwise as seen from the eye)\n\n";
+    s += e.warped
+             ? "   (b1, b2: the perspective-correct weights of the triangle's vertices 1 and 2, "
+               "from Embree's u, v on the warped piece, divided by w and renormalised;\n"
+             : "   (b1, b2: the barycentric weights of the triangle's vertices 1 and 2, "
+               "Embree's u, v;\n";
+    s += "    front: the vertices run counter-clockwise as seen from the eye)\n\n";
   }
+
+  s += "   Object by object:\n";
+  for (const ObjectOnRay& o : e.objects) {
+    std::string what = "missed";
+    if (!o.crossings.empty()) {
+      std::string list;
+      for (const std::size_t i : o.crossings)
+        list += fmt::format("{}#{}", list.empty() ? "" : ", ", i + 1);
+      what = fmt::format("crossed {} time{} ({}), nearest at t = {:.6f}", o.crossings.size(),
+                         o.crossings.size() == 1 ? "" : "s", list, e.crossings[o.crossings[0]].t);
+    }
+    s += fmt::format("     {:<32} {:>7} triangle{}  {}\n", object_label(frame, o.object),
+                     o.triangles, o.triangles == 1 ? " " : "s", what);
+  }
+  s += "\n";
 
   s += "3. Select nearest intersection\n";
   if (!e.nearest) {
@@ -231,8 +337,12 @@ std::string to_string(const RayExplanation& e, const Frame& frame) {
     const Crossing& c = e.crossings[*e.nearest];
     s += fmt::format("   Nearest: crossing #{}, {}, triangle {}, at t = {}\n", *e.nearest + 1,
                      object_label(frame, c.object), c.prim, c.t);
-    s += fmt::format("   hit point      {}  world space, origin + t * direction\n",
-                     rayster::to_string(e.ray.at(c.t)));
+    if (e.warped)
+      s += fmt::format("   hit point      {}  NDC, origin + t_ndc * direction (t_ndc = {})\n",
+                       rayster::to_string(e.ray.at(c.t_ndc)), c.t_ndc);
+    else
+      s += fmt::format("   hit point      {}  world space, origin + t * direction\n",
+                       rayster::to_string(e.ray.at(c.t)));
     s += fmt::format("   barycentrics   ({}, {}, {})  weights of vertices 0, 1, 2\n",
                      1.0f - c.b1 - c.b2, c.b1, c.b2);
     if (e.tie) {
@@ -267,6 +377,7 @@ nlohmann::json to_json(const RayExplanation& e, const Frame& frame) {
   using nlohmann::json;
   json j;
   j["renderer"] = "raycast";
+  j["warped"] = e.warped;
   j["pixel"] = {e.pixel.x, e.pixel.y};
   j["image"] = {{"width", frame.width()}, {"height", frame.height()}};
   j["scene"] = frame.scene->path;
@@ -285,11 +396,20 @@ nlohmann::json to_json(const RayExplanation& e, const Frame& frame) {
                          {"t", c.t},
                          {"b1", c.b1},
                          {"b2", c.b2},
-                         {"point", rayster::to_json(e.ray.at(c.t))},
+                         {"point", rayster::to_json(e.ray.at(e.warped ? c.t_ndc : c.t))},
+                         {"t_ndc", e.warped ? json(c.t_ndc) : json(nullptr)},
                          {"facing", c.front_facing ? "front" : "back"},
                          {"culled", c.culled}});
   }
   j["crossings"] = crossings;
+  json objects = json::array();
+  for (const ObjectOnRay& o : e.objects)
+    objects.push_back({{"object", o.object},
+                       {"object_name", frame.objects[std::size_t(o.object)].object->name},
+                       {"triangles", o.triangles},
+                       {"crossings", o.crossings},
+                       {"missed", o.crossings.empty()}});
+  j["objects"] = objects;
   j["nearest"] = e.nearest ? json(*e.nearest) : json(nullptr);
   if (e.render_hit.background()) {
     j["render_hit"] = nullptr;

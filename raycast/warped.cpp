@@ -17,7 +17,10 @@ WarpedScene::WarpedScene(const Frame& frame, const EmbreeSceneOptions& options) 
   RTCDevice device = embree_device();
   scene_ = rtcNewScene(device);
   if (!scene_) check_embree_error("creating the Embree scene of the warped space");
-  rtcSetSceneFlags(scene_, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
+  int flags = RTC_SCENE_FLAG_NONE;
+  if (options.robust) flags |= RTC_SCENE_FLAG_ROBUST;
+  if (options.context_filter) flags |= RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION;  // --explain
+  rtcSetSceneFlags(scene_, RTCSceneFlags(flags));
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
   try {
     for (std::size_t id = 0; id < meshes_.size(); ++id) {

@@ -44,7 +44,7 @@ inline constexpr float kWarpedRayLength = 2.0f;
 // The scene warped into NDC, as an Embree scene: one triangle geometry per object (geomID =
 // objectID) over the object's WarpedMesh (Embree's primID = the piece, mapped back to the
 // original triangle's primID). Options as for EmbreeScene: robust, cull_back (back faces are
-// left out of the warped meshes), threads; context_filter is not used.
+// left out of the warped meshes), threads, context_filter (for --explain).
 class WarpedScene {
  public:
   WarpedScene(const Frame& frame, const EmbreeSceneOptions& options);

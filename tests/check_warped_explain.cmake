@@ -1,22 +1,29 @@
-# `rayster raycast --warped --explain X,Y` must be refused: exit code 2, one message on stderr
-# naming --explain and --warped, nothing on stdout, and no image written.
-set(png ${CMAKE_CURRENT_BINARY_DIR}/warped-explain-refused.png)
-file(REMOVE ${png})
-execute_process(COMMAND ${RAYSTER} raycast --warped --explain 10,10 -o ${png}
+# `rayster raycast --warped --explain X,Y` explains the parallel ray in NDC: exit code 0, the
+# slide's steps for the warped ray, every object listed, the render's own hit, and with --json
+# one document saying it is warped and giving each crossing's t_ndc.
+execute_process(COMMAND ${RAYSTER} raycast ${SCENE} --warped --explain 200,130 -q
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 2)
-  message(FATAL_ERROR "expected exit code 2, got ${rc}\nstdout: ${out}\nstderr: ${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "expected exit code 0, got ${rc}\nstdout: ${out}\nstderr: ${err}")
 endif()
-if(NOT out STREQUAL "")
-  message(FATAL_ERROR "expected nothing on stdout, got: ${out}")
-endif()
-foreach(phrase "--explain" "--warped")
-  string(FIND "${err}" "${phrase}" at)
+foreach(phrase "Send a parallel ray" "direction      (0, 0, 1)" "Object by object:"
+               "near_box (objectID 1)" "missed" "middle_box (objectID 2), triangle 8"
+               "NDC, origin + t_ndc * direction" "The render's hit for this pixel is the same")
+  string(FIND "${out}" "${phrase}" at)
   if(at EQUAL -1)
-    message(FATAL_ERROR "message lacks \"${phrase}\": ${err}")
+    message(FATAL_ERROR "the explanation lacks \"${phrase}\":\n${out}")
   endif()
 endforeach()
-if(EXISTS ${png})
-  message(FATAL_ERROR "an image was written although the command was refused")
+execute_process(COMMAND ${RAYSTER} raycast ${SCENE} --warped --explain 200,130 --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "--json: expected exit code 0, got ${rc}\nstderr: ${err}")
 endif()
-message(STATUS "refused as expected: ${err}")
+string(JSON warped GET "${out}" warped)
+string(JSON matches GET "${out}" matches_render)
+string(JSON t_ndc GET "${out}" crossings 0 t_ndc)
+string(JSON objects LENGTH "${out}" objects)
+if(NOT warped OR NOT matches OR NOT objects EQUAL 4 OR t_ndc LESS_EQUAL 0)
+  message(FATAL_ERROR "unexpected --json: warped ${warped}, matches_render ${matches}, "
+                      "${objects} objects, t_ndc ${t_ndc}")
+endif()

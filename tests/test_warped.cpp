@@ -2,12 +2,16 @@
 // in homogeneous clip space, the perspective correction of NDC barycentrics, and hit-for-hit
 // agreement with the perspective pinhole caster. The command-line agreement with both
 // renderers through `rayster compare` is tests/warped.cmake.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/frame.h"
 #include "common/scene_loader.h"
+#include "raycast/explain.h"
 #include "raycast/raycaster.h"
 #include "raycast/warped.h"
 #include "raycast/warped_geometry.h"
@@ -135,6 +139,46 @@ TEST_CASE("a hit on a clipped piece names the original triangle and its weights"
   CHECK(hit.b1 == Approx(0.5));
   CHECK(hit.b2 == Approx(0.5));
   CHECK(hit.depth == Approx(2.0));
+}
+
+TEST_CASE("the warped explainer crosses what the pinhole explainer crosses", "[warped]") {
+  // The same pixel's ray before and after the warp: the same triangles at the same eye depth
+  // (to float rounding in NDC), and each names the render's own hit. (Compared as sets: the
+  // near box's bottom face lies in the floor's plane, so two crossings can tie in t.)
+  // near_crossing.json's triangles are clipped at the near plane: pieces name their triangle.
+  for (const char* name : {"warp_row.json", "near_crossing.json"}) {
+    const Scene scene = load_scene(scene_path(name));
+    const Frame frame = make_frame(scene, RenderOptions{});
+    const EmbreeScene pinhole(frame, render_scene_options(frame, true));
+    const WarpedScene warped(frame, render_scene_options(frame, true));
+    std::size_t crossings = 0;
+    for (int y = 10; y < frame.height(); y += 55)
+      for (int x = 10; x < frame.width(); x += 55) {
+        const ivec2 pixel(x, y);
+        INFO(name << " " << pixel.x << "," << pixel.y);
+        const raycast::RayExplanation a = raycast::explain_pixel(pinhole, pixel);
+        const raycast::RayExplanation b = raycast::explain_pixel(warped, pixel, true);
+        CHECK(b.warped);
+        CHECK(b.matches_render);
+        REQUIRE(a.crossings.size() == b.crossings.size());
+        for (std::size_t i = 0; i < b.crossings.size(); ++i)
+          if (i > 0) CHECK(b.crossings[i - 1].t_ndc <= b.crossings[i].t_ndc);
+        const auto by_triangle = [](const raycast::Crossing& p, const raycast::Crossing& q) {
+          return std::pair(p.object, p.prim) < std::pair(q.object, q.prim);
+        };
+        std::vector<raycast::Crossing> pa = a.crossings, pb = b.crossings;
+        std::sort(pa.begin(), pa.end(), by_triangle);
+        std::sort(pb.begin(), pb.end(), by_triangle);
+        for (std::size_t i = 0; i < pa.size(); ++i) {
+          CHECK(pa[i].object == pb[i].object);
+          CHECK(pa[i].prim == pb[i].prim);
+          CHECK(std::abs(pa[i].t - pb[i].t) <= 1e-4f * pa[i].t);
+        }
+        crossings += b.crossings.size();
+        CHECK(b.objects.size() == frame.objects.size());  // every object, the missed ones too
+      }
+    CHECK(crossings > 10);
+  }
 }
 
 TEST_CASE("warped-space hits match the perspective ray caster's, hit for hit", "[warped]") {

@@ -29,8 +29,9 @@ foreach(case ${RAYSTER_WARPED_CASES})
   endforeach()
 endforeach()
 
-# --warped --explain is refused (the explainer follows the pinhole ray; docs/raycast.md).
-add_test(NAME "warped refuses --explain"
+# --warped --explain explains the parallel ray in NDC (docs/raycast.md).
+add_test(NAME "warped --explain follows the parallel ray"
          COMMAND ${CMAKE_COMMAND} -DRAYSTER=$<TARGET_FILE:rayster>
+                 -DSCENE=${CMAKE_SOURCE_DIR}/scenes/warp_row.json
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_warped_explain.cmake)
-set_tests_properties("warped refuses --explain" PROPERTIES LABELS "warped")
+set_tests_properties("warped --explain follows the parallel ray" PROPERTIES LABELS "warped")
