@@ -1,5 +1,5 @@
-// lighting.cpp: the OpenGL lighting model (seed: "Shading in OpenGL"; docs/conventions.md,
-// "Shading"):
+// lighting.cpp: the OpenGL lighting model at one point, as lecture 10 writes it (seed: "Shading
+// in OpenGL"; docs/conventions.md, "Shading"):
 //
 //   I = k_e + k_a I_La
 //     + sum_j 1/(a_j + b_j r_j + c_j r_j^2) * spot_j
@@ -9,62 +9,85 @@
 // n_s = the exponent (docs/conventions.md's other s_m, GL_SHININESS), I_La = A_global, I_La,j =
 // a_i, I_Ld,j = d_i, I_Ls,j = s_i, L_j = VP, H_j = h, B_j = f_i, spot_j = spot_i.
 //
-// One light's share is written once, in lighting_equation.h; light_fragment() adds them up for
-// one point. shade_opengl() and lighting_terms() (--explain, decomposition maps) differ only in
-// what they do with the terms; renders shade batches of points (lighting_batch.cpp).
+// This is the reference: one point, std::pow, a branch for each kind of light. --explain, the
+// decomposition maps and the reference path call it. Renders light whole batches of points with
+// the same equation rearranged for SIMD (lighting_batch.cpp, lighting_equation.h);
+// tests/test_lighting.cpp measures how far the two may differ.
 #include "common/lighting.h"
 
+#include <algorithm>
 #include <cmath>
-
-#include "common/lighting_equation.h"
 
 namespace rayster {
 
 namespace {
 
-// A sink that keeps nothing: the render path. Everything it would receive is dead code once
-// light_fragment() is inlined, so shade_opengl() allocates nothing and stores nothing extra.
-struct DiscardTerms {
-  void scene(vec3 /*emission*/, vec3 /*global_ambient*/) const {}
-  void light(const LightTerms& /*terms*/) const {}
-};
+// x^e with 0^0 = 1 (docs/conventions.md: shininess 0 lights the whole lit side; a spot
+// exponent of 0 gives a uniform cone). std::pow gives 1 for pow(0, 0) too; the test says so.
+float pow_0_0_is_1(float x, float e) {
+  return e == 0.0f ? 1.0f : std::pow(x, e);
+}
 
-// A sink that keeps every term: the explain path.
-struct KeepTerms {
-  LightingTerms* out;
-  void scene(vec3 emission, vec3 global_ambient) const {
-    out->emission = emission;
-    out->global_ambient = global_ambient;
+// lecture 10: one light's share, every factor kept apart
+LightTerms one_light(const Material& m, const EyeLight& light, vec3 P, vec3 N, vec3 V) {
+  LightTerms t;
+  if (light.position.w == 0.0f) {
+    // A directional light: position.xyz is the unit direction towards it (lights_to_eye); the
+    // seed: "the attenuation and spotlight terms are ignored".
+    t.vp = vec3(light.position);
+  } else {
+    // A positional light sits at xyz / w (GL_POSITION is homogeneous), r_j away from P.
+    const vec3 to_light = vec3(light.position) / light.position.w - P;
+    const float r = glm::length(to_light);
+    t.vp = to_light / r;
+    t.attenuation = 1.0f / (light.k0 + light.k1 * r + light.k2 * r * r);
+    if (light.spot) {
+      // c: the cosine of the angle off the spot's axis; outside the cone no light at all.
+      const float c = glm::dot(-t.vp, light.spot_direction);
+      t.spot = c >= light.cos_cutoff ? pow_0_0_is_1(std::max(c, 0.0f), light.spot_exponent) : 0.0f;
+    }
   }
-  void light(const LightTerms& terms) const { out->lights.push_back(terms); }
-};
+  // H_j = normalize(L_j + V); with L_j = -V there is no half vector: h = 0, no highlight.
+  const vec3 half = t.vp + V;
+  t.h = glm::length(half) > 0.0f ? glm::normalize(half) : vec3(0.0f);
+  t.n_dot_vp = glm::dot(N, t.vp);
+  t.n_dot_h = glm::dot(N, t.h);
 
-// The lighting equation at eye-space point P with unit normal n; returns the unclamped sum.
-// `sink` sees the scene-wide terms once and each light's terms as they are computed
-// (lighting_equation.h has one light's share; lighting_batch.cpp runs the same lines over a
-// batch of fragments).
-template <class Sink>
-// lecture 07: the highlight term B_j k_s I_Ls,j (N.H)^n_s
-// lecture 10: the OpenGL lighting equation, term by term
-inline vec3 light_fragment(const Material& m, const LightModel& model,
-                           std::span<const EyeLight> lights, vec3 p_eye, vec3 n_eye,
-                           const Sink& sink) {
-  // k_e + k_a I_La: emission and the global ambient light.
-  sink.scene(vec3(m.emission), vec3(m.ambient) * vec3(model.ambient));
-  vec3 sum = lighting::scene_terms(m, model);
-
-  const lighting::MaterialTerms k = lighting::material_terms(m);
-  const vec3 V = lighting::viewer_direction(model.local_viewer, p_eye);
-  const vec3& N = n_eye;  // unit: the shader programs normalize it
-  for (const EyeLight& light : lights) {
-    const LightTerms t = lighting::light_terms(k, light, lighting::kind_of(light), p_eye, N, V);
-    sink.light(t);
-    sum += t.ambient + t.diffuse + t.specular;
-  }
-  return sum;
+  const float scale = t.attenuation * t.spot;
+  t.ambient = scale * vec3(m.ambient) * light.ambient;  // k_a I_La,j
+  t.diffuse =
+      scale * std::max(t.n_dot_vp, 0.0f) * vec3(m.diffuse) * light.diffuse;  // k_d I_Ld,j (N.L)
+  // B_j: a highlight only on the side of the surface that faces the light.
+  if (t.n_dot_vp > 0.0f)
+    t.specular = scale * pow_0_0_is_1(std::max(t.n_dot_h, 0.0f), m.shininess) * vec3(m.specular) *
+                 light.specular;  // k_s I_Ls,j (N.H)_+^n_s
+  return t;
 }
 
 }  // namespace
+
+// lecture 07: the highlight term B_j k_s I_Ls,j (N.H)^n_s
+// lecture 10: the OpenGL lighting equation, term by term
+LightingTerms lighting_terms(const Material& m, const LightModel& model,
+                             std::span<const EyeLight> lights, vec3 p_eye, vec3 n_eye) {
+  LightingTerms terms;
+  // k_e + k_a I_La: emission and the global ambient light.
+  terms.emission = vec3(m.emission);
+  terms.global_ambient = vec3(m.ambient) * vec3(model.ambient);
+  terms.sum = terms.emission + terms.global_ambient;
+  // V: towards the viewer: from the eye (local viewer, the seed's V <- normalize(-v_e)) or, as
+  // OpenGL's default, from infinitely far on +z.
+  const vec3 V = model.local_viewer ? glm::normalize(-p_eye) : vec3(0.0f, 0.0f, 1.0f);
+  const vec3& N = n_eye;  // unit: the shader programs normalize it
+  for (const EyeLight& light : lights) {
+    const LightTerms t = one_light(m, light, p_eye, N, V);
+    terms.lights.push_back(t);
+    terms.sum += t.ambient + t.diffuse + t.specular;
+  }
+  // Each channel clamped to [0, 1], as a fixed-function framebuffer stores it; alpha is d_m's.
+  terms.color = glm::clamp(vec4(terms.sum, m.diffuse.w), 0.0f, 1.0f);
+  return terms;
+}
 
 // lecture 10: light frames, world lights through the view matrix, eye lights as they are
 std::vector<EyeLight> lights_to_eye(std::span<const Light> lights, const mat4& view) {
@@ -101,17 +124,14 @@ std::vector<EyeLight> lights_to_eye(std::span<const Light> lights, const mat4& v
 // lecture 08: the one lighting function both shader programs call
 vec4 shade_opengl(const Material& m, const LightModel& model, std::span<const EyeLight> lights,
                   vec3 p_eye, vec3 n_eye) {
-  return lighting::clamp_color(light_fragment(m, model, lights, p_eye, n_eye, DiscardTerms{}),
-                               m.diffuse.w);
-}
-
-LightingTerms lighting_terms(const Material& m, const LightModel& model,
-                             std::span<const EyeLight> lights, vec3 p_eye, vec3 n_eye) {
-  LightingTerms terms;
-  terms.lights.reserve(lights.size());
-  terms.sum = light_fragment(m, model, lights, p_eye, n_eye, KeepTerms{&terms});
-  terms.color = lighting::clamp_color(terms.sum, m.diffuse.w);
-  return terms;
+  // lighting_terms' sum, without keeping the terms.
+  vec3 sum = vec3(m.emission) + vec3(m.ambient) * vec3(model.ambient);
+  const vec3 V = model.local_viewer ? glm::normalize(-p_eye) : vec3(0.0f, 0.0f, 1.0f);
+  for (const EyeLight& light : lights) {
+    const LightTerms t = one_light(m, light, p_eye, n_eye, V);
+    sum += t.ambient + t.diffuse + t.specular;
+  }
+  return glm::clamp(vec4(sum, m.diffuse.w), 0.0f, 1.0f);
 }
 
 }  // namespace rayster

@@ -7,8 +7,8 @@
 //                                  + f_i * max(n.h, 0)^s_m * s_m * s_i )
 //
 // evaluated in eye space, each channel clamped to [0, 1] afterwards, alpha = d_m's alpha.
-// The equation is written once (light_fragment); renders call it through shade_opengl, the
-// explainers and the decomposition maps through lighting_terms, which keeps every term apart.
+// lighting.cpp is the reference, one point at a time (--explain, the decomposition maps, the
+// reference path); lighting_batch.h lights a batch of points for the renders.
 #pragma once
 
 #include <span>
@@ -56,7 +56,7 @@ struct LightingTerms {
   vec4 color{0.0f};  // clamped to [0, 1]; alpha = d_m.a
 };
 
-// The fast path for renders: the clamped colour.
+// The clamped colour at one point (the scalar shaders; renders use lighting_batch.h).
 vec4 shade_opengl(const Material& m, const LightModel& model, std::span<const EyeLight> lights,
                   vec3 p_eye, vec3 n_eye);
 // The same equation with each term kept (for --explain and the decomposition maps).

@@ -1,15 +1,9 @@
-// lighting_equation.h: one light's share of docs/conventions.md's lighting equation at one point,
-// inline (lighting.h has the whole equation and what it means). Two callers run these lines:
-//
-//   lighting.cpp        one fragment at a time, every term kept (--explain, decomposition maps)
-//   lighting_batch.cpp  a batch of fragments in structure-of-arrays form, one light at a time;
-//                       everything here is branch-free per fragment, so the loop over fragments
-//                       compiles to SIMD code (libmvec's vector exp2f and log2f included)
-//
-// The two differ only in rounding: where GCC fuses a product and a sum (the batch's AVX2 and
-// AVX-512 versions), and in which exp2f and log2f a fractional exponent's power calls (glibc's
-// scalar or vector ones, both within an ulp or two). A rendered pixel and its --explain agree
-// to about 1e-7.
+// lighting_equation.h: one light's share of docs/conventions.md's lighting equation, shaped for
+// lighting_batch.cpp (a batch of points in structure-of-arrays form, one light at a time): the
+// share split into three branch-free steps, powers by repeated squaring or through exp2 and
+// log2 with floors, colour products grouped once per light. The reference it must equal to
+// rounding is lighting.cpp (tests/test_lighting.cpp measures the difference); why it is shaped
+// so: docs/performance.md, "Fragment stage".
 #pragma once
 
 #include <cmath>

@@ -4,11 +4,14 @@
 //   color = e_m + a_m * A_global
 //         + sum_i att_i * spot_i * ( a_m * a_i + max(n.VP, 0) * d_m * d_i
 //                                  + f_i * max(n.h, 0)^s_m * s_m * s_i )
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "common/lighting.h"
+#include "common/lighting_batch.h"
 #include "common/lighting_equation.h"
 #include "tests/check_near.h"
 
@@ -442,4 +445,75 @@ TEST_CASE("the powers: whole exponents by squaring, others through exp2 and log2
   }
   CHECK(pow_0_0_is_1(0.0f, 0.0f) == 1.0f);
   CHECK(pow_0_0_is_1(0.5f, 0.0f) == 1.0f);
+}
+
+// The batch (lighting_batch.h: powers by squaring or exp2/log2 with floors, regrouped colour
+// products, fused multiply-adds where the instruction set has them) against the one-point
+// reference (lighting.cpp: std::pow, branches), on random points, normals, materials and
+// lights of every kind, whole and fractional exponents. They cannot be bit-identical (another
+// power, another order of products); this measures how far apart they are and holds the bound.
+TEST_CASE("the batch lighting agrees with the one-point reference to a stated bound",
+          "[lighting]") {
+  std::mt19937 random(15);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), signed_unit(-1.0f, 1.0f);
+  const auto colour = [&] { return vec4(unit(random), unit(random), unit(random), 1.0f); };
+  const auto direction = [&] {
+    vec3 d(0.0f);
+    while (glm::length(d) < 0.1f)
+      d = vec3(signed_unit(random), signed_unit(random), signed_unit(random));
+    return glm::normalize(d);
+  };
+  constexpr int kPoints = 256;
+  float max_error = 0.0f;
+  for (int round = 0; round < 200; ++round) {
+    Material m;
+    m.emission = 0.1f * colour();
+    m.ambient = colour();
+    m.diffuse = colour();
+    m.specular = colour();
+    const float shininess[] = {0.0f, 1.0f, 40.0f, 128.0f, 7.3f, 60.5f};
+    m.shininess = shininess[round % 6];
+    LightModel model;
+    model.ambient = 0.2f * colour();
+    model.local_viewer = round % 2 == 0;
+    std::vector<Light> lights(3);
+    lights[0] = eye_light(vec4(direction(), 0.0f));  // directional
+    lights[1] = eye_light(vec4(3.0f * direction(), 1.0f));
+    lights[1].linear_attenuation = unit(random);
+    lights[1].quadratic_attenuation = unit(random);
+    lights[2] = eye_light(vec4(2.0f * direction(), 1.0f));  // a spot
+    lights[2].spot_direction = direction();
+    lights[2].spot_cutoff = 20.0f + 70.0f * unit(random);
+    lights[2].spot_exponent = round % 3 == 0 ? 2.5f : float(round % 5);
+    for (Light& l : lights) {
+      l.ambient = 0.3f * colour();
+      l.diffuse = colour();
+      l.specular = colour();
+    }
+    const std::vector<EyeLight> eye = lights_to_eye(lights, mat4(1.0f));
+    std::vector<float> px(kPoints), py(kPoints), pz(kPoints), nx(kPoints), ny(kPoints), nz(kPoints),
+        r(kPoints), g(kPoints), b(kPoints), a(kPoints);
+    for (int i = 0; i < kPoints; ++i) {
+      const vec3 p = vec3(signed_unit(random), signed_unit(random), -1.0f - 4.0f * unit(random));
+      const vec3 n = direction();
+      px[i] = p.x, py[i] = p.y, pz[i] = p.z, nx[i] = n.x, ny[i] = n.y, nz[i] = n.z;
+    }
+    shade_opengl(m, model, eye, kPoints, {px.data(), py.data(), pz.data()},
+                 {nx.data(), ny.data(), nz.data()}, {r.data(), g.data(), b.data(), a.data()});
+    for (int i = 0; i < kPoints; ++i) {
+      const vec4 want =
+          shade_opengl(m, model, eye, vec3(px[i], py[i], pz[i]), vec3(nx[i], ny[i], nz[i]));
+      const vec4 got(r[i], g[i], b[i], a[i]);
+      for (int c = 0; c < 4; ++c) max_error = std::max(max_error, std::abs(got[c] - want[c]));
+    }
+  }
+  // Where the difference comes from: n.h is normalized two ways (h / |h| against h * (1 / |h|))
+  // and differs by an ulp or two (2^-23 relative at most); the highlight max(n.h, 0)^s_m
+  // multiplies a relative error by the exponent, at most 128 (GL's range). So a colour may
+  // differ by up to 128 * 2 * 2^-23 = 3.1e-5; the rest (exp2f/log2f against powf, fused
+  // products) is a few ulp. Measured here: 5.0e-6 (largest with shininess 128 and 60.5);
+  // the renders' own check (tests/test_fragment_batch.cpp) sees less on the scenes.
+  INFO("largest difference " << max_error);
+  CHECK(max_error <= 128.0f * 2.0f * 0x1p-23f);
+  CHECK(max_error > 0.0f);  // they are different code (if not, this test is not needed)
 }
