@@ -27,5 +27,5 @@ target_compile_options(rayster_common PRIVATE -fno-math-errno -fno-trapping-math
 # Its blend of a block of fragments on one triangle runs across 16 fragments: in the AVX-512
 # version of shade_tile 512-bit vectors, which GCC would otherwise avoid when tuning for a
 # generic CPU (tests/check_vectorized.cmake checks the vector code is there).
-set_source_files_properties(fragment_stage.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(fragment_stage.cpp fragment_stage_batch.cpp PROPERTIES COMPILE_OPTIONS
                             "-ffp-contract=off;-mprefer-vector-width=512")

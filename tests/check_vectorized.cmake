@@ -5,7 +5,7 @@
 #
 #   lighting_batch.cpp   calls libmvec's 16-lane exp2f and log2f (the lighting's powers with a
 #                        fractional exponent; whole ones are products)
-#   fragment_stage.cpp   blends a whole vertex half (8 floats) at a time and transposes blocks
+#   fragment_stage_batch.cpp  blends a whole vertex half (8 floats) at a time and transposes blocks
 #                        of them with 8-lane shuffles (a block of fragments on many
 #                        triangles), and blends 16 fragments at a time (a block on one)
 #   rasterize.cpp        compares 8 doubles at a time (the edge functions of a block of pixels)
@@ -46,10 +46,10 @@ expect(lighting_batch.cpp ${NM} "" "_ZGVeN16v_log2f" "the lighting's powers (log
 # In shade_tile's AVX-512 version, 8-lane (ymm) arithmetic is the per-fragment blend and its
 # transposition: the blend across fragments uses 16 lanes (zmm).
 set(shade_tile_v4 "--disassemble=_ZN7rayster10shade_tileERKNS_5FrameERKNS_9HitBufferERKNS_4TileERNS_11FramebufferE.arch_x86_64_v4")
-expect(fragment_stage.cpp ${OBJDUMP} "${shade_tile_v4}" "vmulps[ \t]+[-0-9a-fx]*\\([^\n]*%ymm"
+expect(fragment_stage_batch.cpp ${OBJDUMP} "${shade_tile_v4}" "vmulps[ \t]+[-0-9a-fx]*\\([^\n]*%ymm"
        "the fragment stage's blend of each fragment's vertices (blend_each)")
-expect(fragment_stage.cpp ${OBJDUMP} "${shade_tile_v4}" "vunpcklps[^\n]*%ymm"
+expect(fragment_stage_batch.cpp ${OBJDUMP} "${shade_tile_v4}" "vunpcklps[^\n]*%ymm"
        "the fragment stage's transposition (transpose_8x8)")
-expect(fragment_stage.cpp ${OBJDUMP} "${shade_tile_v4}" "vmulps[^\n]*%zmm"
+expect(fragment_stage_batch.cpp ${OBJDUMP} "${shade_tile_v4}" "vmulps[^\n]*%zmm"
        "the fragment stage's blend of a block on one triangle (blend_one)")
 expect(rasterize.cpp ${OBJDUMP} "-d" "vcmp[a-z]*pd[^\n]*%zmm" "the rasterizer's inner loop")
