@@ -22,6 +22,7 @@
 
 #include "common/error.h"
 #include "common/ray_syntax.h"
+#include "common/scene_numbers.h"
 #include "common/shapes.h"
 #include "common/texture.h"
 
@@ -256,6 +257,7 @@ class RayReader {
       throw InputError(file_, "",
                        "the scene has no geometry (sphere, box, square, cylinder, cone, trimesh)");
     finish_camera();
+    check_numbers();
     global_notes();
     if (!g1() && shininess_seen_ && max_shininess_ <= 1.0f && max_shininess_ > 0.0f)
       report_->suggestion =
@@ -320,6 +322,12 @@ class RayReader {
       return vec3(float(v.items[0].number), float(v.items[1].number), float(v.items[2].number));
     const auto n = numbers(v, 3, names);
     return vec3(n[0], n[1], n[2]);
+  }
+  // A colour (r, g, b): within the range the lighting equation takes (common/scene_numbers.h).
+  vec3 color3(const RayValue& v) const {
+    const vec3 c = vector3(v, "r, g, b");
+    if (auto problem = color_problem(vec4(c, 1.0f))) fail(v.pos, *problem);
+    return c;
   }
   bool boolean(const RayValue& v) const {
     if (v.is(Kind::Word) && (v.text == "true" || v.text == "false")) return v.text == "true";
@@ -397,7 +405,7 @@ class RayReader {
             m.ignored_maps.push_back(k);
           }
         } else {
-          *field = vector3(value, "r, g, b");
+          *field = color3(value);
           if (k == "diffuse") {
             m.diffuse_map.clear();
             m.texture = nullptr;
@@ -494,12 +502,14 @@ class RayReader {
     std::optional<vec3> color;
     for (const RayField& f : b.fields) {
       if (f.key == "color" || f.key == "colour")
-        color = vector3(value_of(f), "r, g, b");
+        color = color3(value_of(f));
       else
         unknown_field(f, "ambient_light", {"color"});
     }
     if (!color) fail(b.pos, "ambient_light needs its color (missing field \"color\")");
     scene_.light_model.ambient += vec4(*color, 0.0f);
+    if (auto problem = color_problem(scene_.light_model.ambient))
+      fail(b.pos, "the ambient lights' sum: " + *problem);
   }
 
   void point_light(const RayField& at, const RayValue& b) {
@@ -510,7 +520,7 @@ class RayReader {
       if (f.key == "position") {
         position = vector3(value_of(f));
       } else if (f.key == "color" || f.key == "colour") {
-        color = vector3(value_of(f), "r, g, b");
+        color = color3(value_of(f));
       } else if (f.key == "constant_attenuation_coeff") {
         a = number(value_of(f), "a, of a + b d + c d^2");
         coefficients = true;
@@ -548,6 +558,7 @@ class RayReader {
           "(brighter than Trace closer to the light than 1/(a + b d + c d^2) = 1)",
           l.name);
     scene_.lights.push_back(l);
+    light_pos_.push_back(at.pos);
   }
 
   void directional_light(const RayField& at, const RayValue& b) {
@@ -558,7 +569,7 @@ class RayReader {
         direction = vector3(value_of(f));
         direction_pos = f.value.pos;
       } else if (f.key == "color" || f.key == "colour") {
-        color = vector3(value_of(f), "r, g, b");
+        color = color3(value_of(f));
       } else {
         unknown_field(f, "directional_light", {"direction", "color"});
       }
@@ -570,6 +581,7 @@ class RayReader {
     Light l = light(at, *color);
     l.position = vec4(-glm::normalize(*direction), 0.0f);  // GL: towards the light
     scene_.lights.push_back(l);
+    light_pos_.push_back(at.pos);
   }
 
   Light light(const RayField& at, vec3 color) const {
@@ -585,12 +597,13 @@ class RayReader {
     std::optional<glm::quat> quaternion;
     float fov = float(2.0 * std::atan(0.5) * 180.0 / 3.14159265358979323846);
     float aspect = 1.0f;
-    RayPos viewdir_pos, updir_pos, fov_pos, look_at_pos;
+    RayPos pos{1, 1}, viewdir_pos, updir_pos, fov_pos, look_at_pos;
     bool given = false;
   } camera_;
 
   void camera(const RayValue& b) {
     camera_.given = true;
+    camera_.pos = b.pos;
     for (const RayField& f : b.fields) {
       const std::string& k = f.key;
       if (k == "position") {
@@ -865,6 +878,8 @@ class RayReader {
     }
     object.material = material_index(m, object.name);
     object_notes(object.name, kind, m);
+    // The transforms above it can overflow although each number is in range.
+    if (auto problem = transform_problem(object.model, object.mesh)) fail(pos, *problem);
     report_->shape_json.push_back(shape.is_null() ? "" : shape.dump());
     scene_.objects.push_back(std::move(object));
   }
@@ -1094,6 +1109,17 @@ class RayReader {
       note("shininess above 128: clamped to OpenGL's limit 128", object);
   }
 
+  // The camera and the lights as the renderers will use them: the same checks as a JSON
+  // scene's (common/scene_numbers.h), once the camera is known.
+  void check_numbers() const {
+    const CameraSettings& c = scene_.camera;
+    if (auto problem = camera_problem(c, scene_.image.width, scene_.image.height))
+      fail(camera_.pos, "camera: " + *problem);
+    const Camera camera(c, scene_.image.width, scene_.image.height);
+    for (std::size_t i = 0; i < scene_.lights.size(); ++i)
+      if (auto problem = light_problem(scene_.lights[i], camera)) fail(light_pos_[i], *problem);
+  }
+
   void global_notes() {
     if (!scene_.lights.empty() && scene_.objects.size() > 1) {
       std::vector<std::string> all;
@@ -1111,6 +1137,7 @@ class RayReader {
   Scene scene_;
   std::map<std::string, TraceMaterial> named_;
   std::map<std::string, std::shared_ptr<const Texture>> textures_;
+  std::vector<RayPos> light_pos_;  // where each of scene_.lights is in the file
   bool shininess_seen_ = false;
   float max_shininess_ = 0.0f;
 };

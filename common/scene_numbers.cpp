@@ -97,6 +97,9 @@ std::optional<std::string> light_problem(const Light& light, const Camera& camer
     if (!finite(glm::normalize(vec3(p_eye))))
       return fmt::format("the light's direction cannot be normalized: {}", kTooLargeOrSmall);
   } else if (!within(vec3(p_eye) / p_eye.w, kMaxRayComponent)) {
+    if (std::abs(light.position.w) == 1.0f)
+      return fmt::format("the light's position (in eye space) is beyond +-{:g}: {}",
+                         kMaxRayComponent, kTooLargeOrSmall);
     return fmt::format(
         "the light's position x/w, y/w, z/w is beyond +-{:g} (w = {:g} is too close to 0 for "
         "a point light; w = 0 makes a directional light)",
