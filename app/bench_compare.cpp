@@ -32,6 +32,7 @@
 
 #include "app/bench_scenes.h"
 #include "app/commands.h"
+#include "app/options.h"
 #include "app/render_cli.h"
 #include "common/image_io.h"
 #include "common/scene_loader.h"
@@ -258,7 +259,8 @@ void add_bench_compare_command(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "compare",
       "Time comparing two AOV sets (classes, colour statistics, maps), renders excluded");
-  cmd->add_option("scene", args->scene_path, "Scene file; default: the built-in scene");
+  no_empty_path(
+      cmd->add_option("scene", args->scene_path, "Scene file; default: the built-in scene"));
   cmd->add_option("--generated", args->generated,
                   "A generated benchmark scene instead (default, mesh-1k, mesh-100k, mesh-1m, "
                   "fill-1, fill-8, tiny-1m)");
@@ -269,8 +271,7 @@ void add_bench_compare_command(CLI::App& bench) {
   cmd->add_option("--repeat", args->repeat, "Timed runs of each part")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->check(CLI::NonNegativeNumber);
+  add_threads_option(*cmd, args->threads);
   cmd->add_flag("--json", args->json, "One JSON document on stdout (the stages and every part)");
   cmd->callback([args] { run_bench_compare(*args); });
 }

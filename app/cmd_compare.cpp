@@ -39,6 +39,7 @@
 
 #include "app/commands.h"
 #include "app/gl_render.h"
+#include "app/options.h"
 #include "app/render_cli.h"
 #include "common/data_dir.h"
 #include "common/error.h"
@@ -459,11 +460,12 @@ void add_compare_command(CLI::App& app) {
       "compare",
       "Render a scene both ways (or read two AOV files) and prove they agree: classified "
       "difference maps, report.json, report.html; exit 0 agree, 1 disagree, 2 bad input");
-  cmd->add_option("inputs", args->inputs,
-                  "SCENE (JSON; default: the built-in scene), or two AOV files A.exr B.exr")
-      ->expected(0, 2);
-  cmd->add_option("--out", args->out,
-                  "Output folder for the maps and reports (created if missing)");
+  no_empty_path(
+      cmd->add_option("inputs", args->inputs,
+                      "SCENE (JSON; default: the built-in scene), or two AOV files A.exr B.exr"))
+      ->expected(1, 2);
+  no_empty_path(cmd->add_option("--out", args->out,
+                                "Output folder for the maps and reports (created if missing)"));
   cmd->add_option("--scene", args->scene,
                   "File mode: the scene the AOVs were rendered from (checks the ties)");
   cmd->add_option("--shading", args->shading,
@@ -480,8 +482,7 @@ void add_compare_command(CLI::App& app) {
                   "Scene mode: which code renders both images: fast (the default) or reference "
                   "(the loops as the lectures write them)")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->check(CLI::NonNegativeNumber);
+  add_threads_option(*cmd, args->threads);
   cmd->add_option(
       "--mutate", args->mutate,
       "Scene mode: a deliberate mistake from the mutation catalogue (--list-mutations)");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/options.h"
 #include "common/error.h"
 #include "common/image_io.h"
 #include "common/ray_loader.h"
@@ -149,8 +150,9 @@ void add_convert_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "convert", "Write a Trace-project .ray scene as a Rayster JSON scene (docs/ray-format.md)");
-  cmd->add_option("scene", args->scene, "The .ray file")->required();
-  cmd->add_option("-o,--output", args->output, "The JSON scene to write (OBJ meshes beside it)")
+  no_empty_path(cmd->add_option("scene", args->scene, "The .ray file"))->required();
+  no_empty_path(cmd->add_option("-o,--output", args->output,
+                                "The JSON scene to write (OBJ meshes beside it)"))
       ->required();
   cmd->callback([args] { convert(args->scene, args->output); });
 }

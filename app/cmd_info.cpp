@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/options.h"
 #include "app/render_cli.h"
 #include "common/camera.h"
 #include "common/error.h"
@@ -203,15 +204,16 @@ void add_info_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd =
       app.add_subcommand("info", "Print what a scene contains: objects, lights, materials, camera");
-  cmd->add_option("scene", args->scene_path,
-                  "Scene file (JSON or .ray); default: the built-in scene");
+  no_empty_path(cmd->add_option("scene", args->scene_path,
+                                "Scene file (JSON or .ray); default: the built-in scene"));
   cmd->add_option("--size", args->size, "Image size WxH, overriding the scene's");
   cmd->add_option("--vertex", args->vertex,
                   "OBJECT:INDEX: follow one vertex (object name or objectID, mesh vertex index) "
                   "through object, world, eye, clip, NDC and window space");
   cmd->add_flag("--json", args->json, "With --vertex: print one JSON document");
-  cmd->add_option("--geometry", args->geometry,
-                  "FILE.json: write every object's triangles and vertices in every space");
+  no_empty_path(
+      cmd->add_option("--geometry", args->geometry,
+                      "FILE.json: write every object's triangles and vertices in every space"));
   add_set_option(*cmd, args->set);
   cmd->callback([args] {
     if (args->json && args->vertex.empty()) throw InputError("", "--json", "--json needs --vertex");

@@ -7,13 +7,13 @@
 // The shared work (options, scene, outputs) is app/render_cli.h's; this file adds the
 // rasterizer's own options, renders, explains or writes the steps (raster/, docs/raster.md).
 #include <fmt/core.h>
-#include <tbb/global_control.h>
 
 #include <charconv>
 #include <memory>
 #include <optional>
 
 #include "app/commands.h"
+#include "app/options.h"
 #include "app/render_cli.h"
 #include "app/terms_export.h"
 #include "common/error.h"
@@ -72,12 +72,7 @@ void run_raster(RasterArgs& args) {
   if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
 
   // --threads N: every parallel loop of the frame (the shared vertex stage included) runs
-  // with at most N workers.
-  std::optional<tbb::global_control> limit;
-  if (args.render.options.threads > 0)
-    limit.emplace(tbb::global_control::max_allowed_parallelism,
-                  std::size_t(args.render.options.threads));
-
+  // with at most N workers (the limit is applied by the option itself, app/options.h).
   const Frame frame = make_frame(scene, args.render.options);
   const bool quiet = args.render.quiet || args.render.json;
   if (args.render.explain_pixel) {
@@ -146,9 +141,10 @@ void add_raster_command(CLI::App& app) {
       ->capture_default_str();  // checked by parse_interp: one message, exit 2
   cmd->add_flag("--no-depth-test", args->no_depth_test,
                 "Draw without the z-buffer: triangles in submission order, the last one wins");
-  cmd->add_option("--steps", args->steps,
-                  "Write the colour and depth buffers after every triangle (or every N) to this "
-                  "folder, plus a contact sheet");
+  no_empty_path(cmd->add_option(
+      "--steps", args->steps,
+      "Write the colour and depth buffers after every triangle (or every N) to this "
+      "folder, plus a contact sheet"));
   cmd->add_option("--every", args->every,
                   fmt::format("With --steps: triangles per frame (at most {} frames)",
                               raster::kMaxStepFrames))
@@ -159,9 +155,10 @@ void add_raster_command(CLI::App& app) {
                   "by primID), reverse, or shuffle[:SEED]; the final image is the same in every "
                   "order (with --steps the frames are not)")
       ->capture_default_str();
-  cmd->add_option("--terms", args->terms,
-                  "Also write the lighting equation's terms (emission, global ambient, per light "
-                  "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)");
+  no_empty_path(cmd->add_option(
+      "--terms", args->terms,
+      "Also write the lighting equation's terms (emission, global ambient, per light "
+      "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)"));
   cmd->callback([args] { run_raster(*args); });
 }
 

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/options.h"
 #include "app/render_cli.h"
 #include "app/terms_export.h"
 #include "common/error.h"
@@ -146,17 +147,19 @@ void add_raycast_command(CLI::App& app) {
   cmd->add_flag("--robust", args->robust,
                 "Embree's robust mode (RTC_SCENE_FLAG_ROBUST): watertight (no ray slips through a "
                 "shared edge), 10-20% slower");
-  cmd->add_option("--terms", args->terms,
-                  "Also write the lighting equation's terms (emission, global ambient, per light "
-                  "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)");
+  no_empty_path(cmd->add_option(
+      "--terms", args->terms,
+      "Also write the lighting equation's terms (emission, global ambient, per light "
+      "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)"));
   cmd->add_flag(
       "--warped", args->warped,
       "Warp the scene into NDC (the projective transform, near-clipped before the "
       "divide) and cast parallel rays there, one per pixel centre (seed: \"warp all of "
       "space so that all the rays are parallel\"); with --explain, the parallel ray explained");
-  cmd->add_option("--steps", args->steps,
-                  "Write the image after every tile (or every N) to this folder, in the order the "
-                  "render hands its tiles out, plus steps.gif");
+  no_empty_path(cmd->add_option(
+      "--steps", args->steps,
+      "Write the image after every tile (or every N) to this folder, in the order the "
+      "render hands its tiles out, plus steps.gif"));
   cmd->add_option("--every", args->every,
                   fmt::format("With --steps: tiles ({0}x{0} pixels) per frame (at most {1} frames)",
                               raycast::kRaycastTileSize, kMaxStepFrames))

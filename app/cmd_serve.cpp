@@ -9,7 +9,6 @@
 #include <httplib.h>
 #include <pthread.h>
 #include <sys/socket.h>
-#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <atomic>
@@ -25,6 +24,7 @@
 
 #include "app/commands.h"
 #include "app/gl_render.h"
+#include "app/options.h"
 #include "app/render_cli.h"
 #include "app/web_assets.h"
 #include "common/error.h"
@@ -705,10 +705,6 @@ void run_serve(const ServeArgs& args) {
   const std::vector<SceneEntry> scenes = collect_scenes(args.inputs, args.quiet);
   const json listing = scene_list(scenes);
 
-  std::optional<tbb::global_control> limit;
-  if (args.threads > 0)
-    limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(args.threads));
-
   // SIGINT and SIGTERM are taken by one thread (sigwait), which stops the server; every
   // other thread, the server's included, has them blocked.
   sigset_t stop_signals;
@@ -854,17 +850,16 @@ void add_serve_command(CLI::App& app) {
       "serve",
       "The classroom viewer: a web page with both renderers side by side, the compare maps, "
       "click a pixel for both explanations (docs/viewer.md)");
-  cmd->add_option("scenes", args->inputs,
-                  "Scene files or folders of them (default: the built-in scene and scenes/)");
+  no_empty_path(
+      cmd->add_option("scenes", args->inputs,
+                      "Scene files or folders of them (default: the built-in scene and scenes/)"));
   cmd->add_option("--port", args->port, "TCP port (0: any free one)")->capture_default_str();
   cmd->add_option("--host", args->host,
                   "Address to listen on (127.0.0.1: this machine only; 0.0.0.0: every network)")
       ->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "Requests rendered at once; more get 503 with Retry-After")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_threads_option(*cmd, args->threads);
   cmd->add_flag("-q,--quiet", args->quiet, "Print only the address");
   cmd->callback([args] { run_serve(*args); });
 }

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <filesystem>
 
+#include "app/options.h"
 #include "common/error.h"
 #include "common/image_io.h"
 #include "common/scene_loader.h"
@@ -15,18 +16,18 @@ namespace rayster::app {
 namespace fs = std::filesystem;
 
 void add_render_options(CLI::App& cmd, RenderArgs& args) {
-  cmd.add_option("scene", args.scene_path,
-                 "Scene file (JSON, docs/scene-format.md); default: the built-in scene");
-  cmd.add_option("-o,--output", args.output, "Output image (.png, 8-bit colour)");
-  cmd.add_option("--aov", args.aov,
-                 "Also write every AOV (R G B A Z objectID primID N) as float OpenEXR (.exr)");
+  no_empty_path(
+      cmd.add_option("scene", args.scene_path,
+                     "Scene file (JSON, docs/scene-format.md); default: the built-in scene"));
+  no_empty_path(cmd.add_option("-o,--output", args.output, "Output image (.png, 8-bit colour)"));
+  no_empty_path(
+      cmd.add_option("--aov", args.aov,
+                     "Also write every AOV (R G B A Z objectID primID N) as float OpenEXR (.exr)"));
   cmd.add_option("--shading", args.shading, "Interpolation mode: flat, gouraud or phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
       ->capture_default_str();
   cmd.add_option("--size", args.size, "Image size WxH, overriding the scene's (e.g. 320x240)");
-  cmd.add_option("--threads", args.threads, "Worker threads (0: one per core)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_threads_option(cmd, args.threads);
   cmd.add_option("--cull", args.cull, "Back-face culling: none (OpenGL's default) or back")
       ->check(CLI::IsMember({"none", "back"}))
       ->capture_default_str();

@@ -117,3 +117,46 @@ TEST_CASE("rayster info on a device file is refused with one line, exit 2", "[ha
   CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
   CHECK(run.out.empty());
 }
+
+TEST_CASE("thread counts outside [0, 256] is refused with one line naming the range",
+          "[hardening][cli]") {
+  using rayster::testing::check_refused;
+  for (const char* value : {"-1", "257", "abc", "1.5", "99999999999999999999999999999999999999"}) {
+    INFO("--threads " << value);
+    check_refused(std::string("raster --threads ") + value + " --size 8x6 -o out.png",
+                  "--threads: expected a whole number in [0, 256]");
+  }
+  check_refused("raycast --threads -1 --size 8x6 -o out.png", "[0, 256]");
+  check_refused("compare --threads 1000 --size 8x6 --out maps", "[0, 256]");
+  // A long value is cut, not echoed in full.
+  TempDir dir("hardening");
+  const auto run = rayster::testing::run_rayster(dir, "raster --threads " + std::string(300, '9'));
+  CHECK(run.exit_code == 2);
+  CHECK(run.err.size() < 160);
+}
+
+TEST_CASE("a thread count above the cores renders silently, the same image", "[hardening][cli]") {
+  TempDir dir("hardening");
+  for (const std::string renderer : {"raster", "raycast"}) {
+    INFO(renderer);
+    const auto many =
+        rayster::testing::run_rayster(dir, renderer + " --threads 256 --size 64x48 -o many.png");
+    const auto one =
+        rayster::testing::run_rayster(dir, renderer + " --threads 1 --size 64x48 -o one.png");
+    CHECK(many.exit_code == 0);
+    CHECK(one.exit_code == 0);
+    CHECK(many.err.empty());  // no "TBB Warning: The number of workers is currently limited"
+    CHECK(rayster::testing::read_text(dir.path / "many.png") ==
+          rayster::testing::read_text(dir.path / "one.png"));
+  }
+}
+
+TEST_CASE("an empty path is refused, not taken for the built-in scene", "[hardening][cli]") {
+  using rayster::testing::check_refused;
+  check_refused("info \"\"", "scene: the path is empty");
+  check_refused("raycast \"\" -o out.png", "scene: the path is empty");
+  check_refused("raster -o \"\"", "--output: the path is empty");
+  check_refused("raster --aov \"\" -o out.png", "--aov: the path is empty");
+  check_refused("compare \"\" --out maps", "inputs: the path is empty");
+  check_refused("convert \"\" -o out.json", "scene: the path is empty");
+}
