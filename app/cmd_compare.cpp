@@ -45,6 +45,7 @@
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/image_io.h"
+#include "common/input_file.h"
 #include "common/scene_loader.h"
 #include "common/scene_overrides.h"
 #include "compare/against.h"
@@ -106,6 +107,13 @@ void prepare_output_folder(const std::string& dir) {
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir, "--out", fmt::format("cannot create the folder: {}", ec.message()));
   check_output_path((fs::path(dir) / "report.json").string());
+  // What compare writes into DIR (common/input_file.h: the scene's files are refused by
+  // identity; write_atomically checks each file once more).
+  check_folder_not_inputs(dir,
+                          {"a.png", "b.png", "classes.png", "color_diff.png", "depth_diff.png",
+                           "renders.png", "terms.png", "against.png", "rayster.png", "*.exr",
+                           "report.json", "report.html", "pairs.json", "against.json"},
+                          "--out");
 }
 
 // "rayster raycast SCENE --shading phong --size 320x240" (before " --explain X,Y").

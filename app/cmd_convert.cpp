@@ -15,6 +15,7 @@
 #include "app/options.h"
 #include "common/error.h"
 #include "common/image_io.h"
+#include "common/input_file.h"
 #include "common/ray_loader.h"
 #include "common/scene_loader.h"
 
@@ -76,12 +77,13 @@ void convert(const std::string& input, const std::string& output) {
   const Scene scene = load_scene(input);
   if (!scene.ray_import)
     throw InputError(input, "", "not a .ray scene (its first word is not SBT-raytracer)");
-  if (fs::weakly_canonical(input) == fs::weakly_canonical(output))
-    throw InputError("", "-o", "the output would overwrite the input scene");
   const RayImport& ray = *scene.ray_import;
   const fs::path out(output);
   const fs::path folder = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   const std::string mesh_folder = out.stem().string() + "_meshes";
+  // Neither the JSON nor a mesh may replace the .ray file or a texture it reads.
+  check_not_an_input(output, "-o");
+  check_folder_not_inputs((folder / mesh_folder).string(), {"*.obj"}, "-o");
 
   json materials = json::object();
   for (const Material& m : scene.materials) materials[m.name] = material_json(m, folder);

@@ -24,6 +24,7 @@
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/image_io.h"
+#include "common/input_file.h"
 #include "common/ray_loader.h"
 #include "common/scene_loader.h"
 #include "common/scene_overrides.h"
@@ -226,6 +227,7 @@ void add_info_command(CLI::App& app) {
     std::optional<std::pair<std::size_t, std::size_t>> vertex;
     if (!args->vertex.empty()) vertex = parse_vertex(scene, args->vertex);
     if (!args->geometry.empty()) check_output_path(args->geometry);
+    if (!args->geometry.empty()) check_not_an_input(args->geometry, "--geometry");
 
     if (!vertex && args->geometry.empty()) {
       fmt::print("{}", to_string(scene));

@@ -18,6 +18,7 @@
 #include "app/terms_export.h"
 #include "common/error.h"
 #include "common/frame.h"
+#include "common/input_file.h"
 #include "raster/explain.h"
 #include "raster/raster.h"
 #include "raster/reference.h"
@@ -69,6 +70,10 @@ void run_raster(RasterArgs& args) {
   if (args.every_given && args.steps.empty())
     throw InputError("", "--every", "goes with --steps DIR");
   if (!args.steps.empty()) raster::check_steps(steps, scene.triangle_count());
+  if (!args.steps.empty())  // raster/steps.h lists what --steps writes
+    check_folder_not_inputs(
+        args.steps, {"color_*.png", "mask_*.png", "depth_*.png", "contact_sheet.png", "steps.gif"},
+        "--steps");
   if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
 
   // --threads N: every parallel loop of the frame (the shared vertex stage included) runs

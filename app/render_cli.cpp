@@ -8,6 +8,7 @@
 #include "app/options.h"
 #include "common/error.h"
 #include "common/image_io.h"
+#include "common/input_file.h"
 #include "common/scene_loader.h"
 #include "common/scene_overrides.h"
 
@@ -77,9 +78,7 @@ void check_output(const std::string& path, const std::string& option, const std:
   if (fs::path(path).extension() != extension)
     throw InputError(path, option, fmt::format("expected a {} file name", extension));
   check_output_path(path);
-  std::error_code ec;
-  if (!scene_path.empty() && fs::exists(path, ec) && fs::equivalent(path, scene_path, ec))
-    throw InputError(path, option, "refusing to overwrite the scene file");
+  if (!scene_path.empty()) check_not_an_input(path, option);  // the scene, by identity
 }
 
 }  // namespace
@@ -170,6 +169,9 @@ Scene prepare(RenderArgs& args) {
   if (!args.aov.empty()) check_output(args.aov, "--aov", ".exr", args.scene_path);
 
   Scene scene = load_scene_with_overrides(args.scene_path, overrides);
+  // Now that every file the scene reads is known: no output may be one of them.
+  if (!args.output.empty()) check_not_an_input(args.output, "-o");
+  if (!args.aov.empty()) check_not_an_input(args.aov, "--aov");
   note_scene_warnings(scene);
   if (size) {
     scene.image.width = size->x;

@@ -9,6 +9,7 @@
 
 #include "common/error.h"
 #include "common/image_io.h"
+#include "common/input_file.h"
 #include "compare/terms.h"
 
 namespace rayster::app {
@@ -39,9 +40,8 @@ void check_terms_output(const std::string& path, const std::string& scene_path) 
   if (fs::path(path).extension() != ".exr")
     throw InputError(path, "--terms", "expected a .exr file name");
   check_output_path(path);
-  std::error_code ec;
-  if (!scene_path.empty() && fs::exists(path, ec) && fs::equivalent(path, scene_path, ec))
-    throw InputError(path, "--terms", "refusing to overwrite the scene file");
+  (void)scene_path;                     // loaded already: every file it read is known
+  check_not_an_input(path, "--terms");  // the scene, its meshes and textures
 }
 
 // lecture 10: --terms, one EXR layer per term of the lighting equation

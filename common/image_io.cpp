@@ -12,6 +12,7 @@
 
 #include "common/error.h"
 #include "common/hit.h"
+#include "common/input_file.h"
 #include "common/tiles.h"
 
 namespace rayster {
@@ -38,6 +39,9 @@ void check_output_path(const std::string& path) {
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write) {
   static std::atomic<int> counter{0};
+  // The commands check their outputs before they render; this is the last line of defence
+  // (common/input_file.h): no file this run read is ever replaced.
+  check_not_an_input(path, "");
   const fs::path p(path);
   // The temporary keeps the extension, so OpenImageIO picks the same format from it.
   const fs::path tmp = p.parent_path() / fmt::format(".{}.tmp-{}-{}{}", p.stem().string(), getpid(),

@@ -1,6 +1,7 @@
 // test_hardening.cpp: hostile input (docs/hardening.md): every refusal is one readable line,
 // and files that are not regular files (devices, FIFOs, folders) are refused without reading
 // them, so nothing hangs or fills the memory.
+#include <OpenImageIO/imagebuf.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -159,4 +160,92 @@ TEST_CASE("an empty path is refused, not taken for the built-in scene", "[harden
   check_refused("raster --aov \"\" -o out.png", "--aov: the path is empty");
   check_refused("compare \"\" --out maps", "inputs: the path is empty");
   check_refused("convert \"\" -o out.json", "scene: the path is empty");
+}
+
+namespace {
+
+// A scene that reads a mesh (tri.obj) and a texture (NAME, any image format OIIO writes),
+// written into `dir`; returns the scene's path.
+std::string scene_with_inputs(const TempDir& dir, const std::string& texture) {
+  fs::copy_file(std::string(RAYSTER_SOURCE_DIR) + "/scenes/textures/checker.png", dir / "c.png");
+  if (fs::path(texture).extension() == ".png") {
+    fs::copy_file(dir / "c.png", dir / texture);
+  } else {  // the same image as EXR, through the program's own converter of the PNG
+    OIIO::ImageBuf png(dir / "c.png");
+    REQUIRE(png.write(dir / texture));
+  }
+  std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                    "f 1/1 2/2 3/3\n";
+  std::ofstream(dir / "scene.json") << R"({
+    "camera": { "eye": [0.3, 0.3, 3], "center": [0.3, 0.3, 0] },
+    "materials": { "t": { "texture": ")" + texture +
+                                           R"(" } },
+    "objects": [ { "mesh": "tri.obj", "material": "t" } ] })";
+  return dir / "scene.json";
+}
+
+// `args` (run in `dir`) is refused with one line naming `phrase`, and `input` is unchanged.
+void check_input_kept(const TempDir& dir, const std::string& args, const std::string& input,
+                      const std::string& phrase) {
+  const std::string before = rayster::testing::read_text(dir.path / input);
+  const auto files_before = rayster::testing::files_in(dir.path);
+  const auto run = rayster::testing::run_rayster(dir, args);
+  INFO("rayster " << args << "\nstderr: " << run.err);
+  CHECK(run.exit_code == 2);
+  CHECK(rayster::testing::line_count(run.err) == 1);
+  CHECK_THAT(run.err, Contains(phrase));
+  CHECK(rayster::testing::read_text(dir.path / input) == before);
+  CHECK(rayster::testing::files_in(dir.path) == files_before);  // nothing written
+}
+
+}  // namespace
+
+TEST_CASE("an output onto a file the scene reads is refused, by identity", "[hardening][cli]") {
+  TempDir dir("collide");
+  scene_with_inputs(dir, "tex.png");
+  // -o onto the texture, directly, through a symbolic link and through a hard link.
+  check_input_kept(dir, "raster scene.json -o tex.png", "tex.png", "which this run reads");
+  fs::create_symlink("tex.png", dir.path / "link.png");
+  check_input_kept(dir, "raycast scene.json -o link.png", "tex.png", "which this run reads (as");
+  fs::create_hard_link(dir.path / "tex.png", dir.path / "hard.png");
+  check_input_kept(dir, "raster scene.json -o ./hard.png", "tex.png", "refusing to overwrite");
+  // The scene itself and its mesh, under other names (hard links with the output's extension).
+  fs::create_hard_link(dir.path / "scene.json", dir.path / "scene.png");
+  check_input_kept(dir, "raster scene.json -o scene.png", "scene.json", "-o");
+  fs::create_hard_link(dir.path / "tri.obj", dir.path / "tri.exr");
+  check_input_kept(dir, "raster scene.json --aov tri.exr -o out.png", "tri.obj", "--aov");
+  check_input_kept(dir, "raycast scene.json --terms tri.exr -o out.png", "tri.obj", "--terms");
+  check_input_kept(dir, "raster scene.json --terms tri.exr -o out.png", "tri.obj", "--terms");
+  fs::create_hard_link(dir.path / "tri.obj", dir.path / "geometry.json");
+  check_input_kept(dir, "info scene.json --geometry geometry.json", "tri.obj", "--geometry");
+}
+
+TEST_CASE("a folder output holding a file the scene reads under a name written is refused",
+          "[hardening][cli]") {
+  {  // compare --out DIR: the texture is DIR/a.png, which compare writes
+    TempDir dir("collide");
+    scene_with_inputs(dir, "a.png");
+    check_input_kept(dir, "compare scene.json --size 16x12 --out .", "a.png",
+                     "refusing to write a.png into this folder");
+  }
+  {  // raster --steps DIR: the texture is DIR/color_0001.png, the first frame's name
+    TempDir dir("collide");
+    scene_with_inputs(dir, "color_0001.png");
+    check_input_kept(dir, "raster scene.json --size 16x12 --steps . -o out.png", "color_0001.png",
+                     "--steps");
+  }
+  {  // convert -o: the .ray file through a hard link named as the output
+    TempDir dir("collide");
+    std::ofstream(dir / "s.ray") << "SBT-raytracer 1.0\nsphere { }\n";
+    fs::create_hard_link(dir.path / "s.ray", dir.path / "s.json");
+    check_input_kept(dir, "convert s.ray -o s.json", "s.ray", "refusing to overwrite");
+  }
+  {  // a folder that holds the scene's files under other names is fine
+    TempDir dir("collide");
+    scene_with_inputs(dir, "tex.png");
+    const auto run = rayster::testing::run_rayster(dir, "compare scene.json --size 16x12 --out .");
+    INFO(run.err);
+    CHECK(run.exit_code != 2);
+    CHECK(fs::is_regular_file(dir.path / "report.json"));
+  }
 }
