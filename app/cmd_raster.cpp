@@ -19,6 +19,7 @@
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/input_file.h"
+#include "common/memory_budget.h"
 #include "raster/explain.h"
 #include "raster/raster.h"
 #include "raster/reference.h"
@@ -70,6 +71,23 @@ void run_raster(RasterArgs& args) {
   if (args.every_given && args.steps.empty())
     throw InputError("", "--every", "goes with --steps DIR");
   if (!args.steps.empty()) raster::check_steps(steps, scene.triangle_count());
+  if (!args.steps.empty()) {
+    // What --steps holds on top of the render: per pixel the step's colour frame, its mask
+    // and depth images (8-bit RGB each), the depth and coverage kept from the last step, and
+    // the animation's frames (two images side by side, 8-bit RGB, and the GIF writer's copy
+    // of them), up to raster::kMaxAnimationFrames of them.
+    const std::uint64_t pixels =
+        std::uint64_t(scene.image.width) * std::uint64_t(scene.image.height);
+    const std::uint64_t frames = std::min<std::uint64_t>(
+        raster::kMaxAnimationFrames, (scene.triangle_count() + std::size_t(args.every) - 1) /
+                                             std::size_t(std::max(1, args.every)) +
+                                         1);
+    check_memory_budget(pixels * (16 + 4 + 20 + 3 * 3 + 4 + 1 + 4) + frames * pixels * 12,
+                        args.render.budget,
+                        fmt::format("--steps at {}x{} ({} animation frames)", scene.image.width,
+                                    scene.image.height, frames),
+                        "--steps");
+  }
   if (!args.steps.empty())  // raster/steps.h lists what --steps writes
     check_folder_not_inputs(
         args.steps, {"color_*.png", "mask_*.png", "depth_*.png", "contact_sheet.png", "steps.gif"},

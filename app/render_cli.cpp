@@ -9,6 +9,7 @@
 #include "common/error.h"
 #include "common/image_io.h"
 #include "common/input_file.h"
+#include "common/memory_budget.h"
 #include "common/scene_loader.h"
 #include "common/scene_overrides.h"
 
@@ -29,6 +30,9 @@ void add_render_options(CLI::App& cmd, RenderArgs& args) {
       ->capture_default_str();
   cmd.add_option("--size", args.size, "Image size WxH, overriding the scene's (e.g. 320x240)");
   add_threads_option(cmd, args.threads);
+  cmd.add_option("--memory-budget", args.memory_budget,
+                 "The most memory a render's buffers may take, e.g. 2G or 512M (default: half "
+                 "of the machine's memory); a larger render is refused before it starts");
   cmd.add_option("--cull", args.cull, "Back-face culling: none (OpenGL's default) or back")
       ->check(CLI::IsMember({"none", "back"}))
       ->capture_default_str();
@@ -177,6 +181,18 @@ Scene prepare(RenderArgs& args) {
     scene.image.width = size->x;
     scene.image.height = size->y;
   }
+  // The buffers held at once (docs/hardening.md, "Memory budget"): the colour buffer (4
+  // floats) and the 8-bit image written from it; the hit buffer (depth, object, prim, two
+  // barycentrics); with AOVs their arrays (Z, objectID, primID, N: 6 x 4 bytes) and the
+  // float EXR image made of them (10 channels).
+  args.budget = args.memory_budget.empty() ? default_memory_budget()
+                                           : parse_byte_size(args.memory_budget, "--memory-budget");
+  const std::uint64_t pixels = std::uint64_t(scene.image.width) * std::uint64_t(scene.image.height);
+  const std::uint64_t per_pixel = 16 + 4 + 20 + (args.needs_aovs() ? 24 + 40 : 0);
+  check_memory_budget(pixels * per_pixel, args.budget,
+                      fmt::format("a {}x{} render{}", scene.image.width, scene.image.height,
+                                  args.needs_aovs() ? " with AOVs" : ""),
+                      size ? "--size" : "--memory-budget");
   if (args.explain_pixel) {
     const ivec2 p = *args.explain_pixel;
     if (p.x < 0 || p.y < 0 || p.x >= scene.image.width || p.y >= scene.image.height)

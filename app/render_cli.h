@@ -7,6 +7,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct RenderArgs {
   bool counters = false;         // --counters (raycast, raster): through the reference path
   std::string profile;           // --profile ROW ("" = none)
   std::vector<std::string> set;  // --set POINTER=VALUE, in order (common/scene_overrides.h)
+  std::string memory_budget;     // --memory-budget SIZE ("" = common/memory_budget.h's default)
+  std::uint64_t budget = 0;      // parsed by prepare(): the bytes a render may hold
 
   RenderOptions options;  // parsed from the strings above by prepare()
   std::optional<ivec2> explain_pixel;
@@ -50,7 +53,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& args);
 void add_path_options(CLI::App& cmd, RenderArgs& args);
 
 // Parses the option strings (throws InputError for bad values), loads the scene, applies
-// --size, checks the explain pixel against the image and that the outputs can be written.
+// --size, checks the explain pixel against the image, that the outputs can be written and
+// are none of the scene's files, and that the render's buffers fit the memory budget.
 Scene prepare(RenderArgs& args);
 
 // Writes the PNG (and the EXR if asked) atomically; with --profile ROW, prints that row as CSV.

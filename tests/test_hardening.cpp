@@ -249,3 +249,25 @@ TEST_CASE("a folder output holding a file the scene reads under a name written i
     CHECK(fs::is_regular_file(dir.path / "report.json"));
   }
 }
+
+TEST_CASE("a render over the memory budget is refused before it allocates", "[hardening][cli]") {
+  using rayster::testing::check_refused;
+  // 4096 x 4096 with AOVs: 104 bytes a pixel, about 1.6 GiB; refused within 500 MiB.
+  check_refused("raster --size 4096x4096 --aov out.exr -o out.png --memory-budget 500M",
+                "a 4096x4096 render with AOVs needs about 1.6 GiB for its buffers, over the "
+                "memory budget of 500.0 MiB");
+  // Without AOVs, 40 bytes a pixel: 640 MiB.
+  check_refused("raycast --size 4096x4096 -o out.png --memory-budget 600M",
+                "needs about 640.0 MiB");
+  // --steps keeps its animation frames: 1000 x 1000 at every 50 triangles is 104 frames.
+  check_refused("raster --size 1000x1000 --steps frames --every 50 -o out.png --memory-budget 1G",
+                "--steps at 1000x1000 (104 animation frames) needs about 1.2 GiB");
+  check_refused("raster -o out.png --memory-budget 0", "expected a size such as 512M");
+  check_refused("raster -o out.png --memory-budget 12Q", "expected a size such as 512M");
+  // The same render within a budget that fits it is drawn.
+  TempDir dir("budget");
+  const auto run =
+      rayster::testing::run_rayster(dir, "raster --size 64x48 -o out.png --memory-budget 1M");
+  CHECK(run.exit_code == 0);
+  CHECK(fs::is_regular_file(dir.path / "out.png"));
+}
