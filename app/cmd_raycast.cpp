@@ -15,6 +15,7 @@
 #include "app/terms_export.h"
 #include "common/error.h"
 #include "common/frame.h"
+#include "common/input_file.h"
 #include "common/steps_io.h"
 #include "raycast/embree_scene.h"
 #include "raycast/explain.h"
@@ -88,7 +89,11 @@ void run_raycast(RaycastArgs& args) {
   const raycast::StepsOptions steps{args.steps, args.every};
   if (args.every_given && args.steps.empty())
     throw InputError("", "--every", "goes with --steps DIR");
-  if (!args.steps.empty()) raycast::check_steps(steps, raycast::step_tiles(frame).size());
+  if (!args.steps.empty()) {
+    raycast::check_steps(steps, raycast::step_tiles(frame).size());
+    // raycast/steps.h lists what --steps writes
+    check_folder_not_inputs(args.steps, {"color_*.png", "steps.gif"}, "--steps");
+  }
   const raycast::EmbreeScene embree(frame, raycast::render_scene_options(frame, args.robust));
 
   if (args.render.explain_pixel) {

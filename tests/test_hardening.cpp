@@ -234,6 +234,12 @@ TEST_CASE("a folder output holding a file the scene reads under a name written i
     check_input_kept(dir, "raster scene.json --size 16x12 --steps . -o out.png", "color_0001.png",
                      "--steps");
   }
+  {  // raycast --steps DIR: the same, for the ray caster's frames
+    TempDir dir("collide");
+    scene_with_inputs(dir, "color_0001.png");
+    check_input_kept(dir, "raycast scene.json --size 16x12 --steps . -o out.png", "color_0001.png",
+                     "--steps");
+  }
   {  // convert -o: the .ray file through a hard link named as the output
     TempDir dir("collide");
     std::ofstream(dir / "s.ray") << "SBT-raytracer 1.0\nsphere { }\n";
