@@ -9,6 +9,7 @@
 #include <httplib.h>
 #include <pthread.h>
 #include <sys/socket.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
@@ -330,7 +331,7 @@ std::string png_data_url(const OIIO::ImageBuf& image) {
   if (!out) throw std::runtime_error("OpenImageIO has no PNG writer");
   OIIO::ImageSpec spec = image.spec();
   spec.set_format(OIIO::TypeDesc::UINT8);
-  spec.attribute("png:compressionLevel", 1);  // speed over size: the page is on the LAN
+  set_fast_png(spec);  // speed over size: the page is on the machine or the LAN
   if (!out->set_ioproxy(&io) || !out->open("image.png", spec) || !image.write(out.get()) ||
       !out->close())
     throw std::runtime_error("PNG encoding failed: " + out->geterror());
@@ -366,12 +367,23 @@ json render_answer(const RenderRequest& r) {
   const double compare_ms = ms_since(t1);
 
   const auto t2 = std::chrono::steady_clock::now();
-  json images = {{"raycast", png_data_url(compare::render_image(pair.raycast))},
-                 {"raster", png_data_url(compare::render_image(pair.raster))},
-                 {"classes", png_data_url(compare::class_layer(pair.raycast, c.classes))},
-                 {"color_diff", png_data_url(compare::heat_layer(c.color.per_pixel, 0,
-                                                                 compare::HeatScale{}, c.classes))},
-                 {"depth_diff", png_data_url(compare::depth_layer(c.classes))}};
+  // The five maps are made and encoded at once (OpenImageIO encodes one PNG on one thread).
+  std::string raycast_png, raster_png, classes_png, color_png, depth_png;
+  tbb::task_group maps;
+  maps.run([&] { raycast_png = png_data_url(compare::render_image(pair.raycast)); });
+  maps.run([&] { raster_png = png_data_url(compare::render_image(pair.raster)); });
+  maps.run([&] { classes_png = png_data_url(compare::class_layer(pair.raycast, c.classes)); });
+  maps.run([&] {
+    color_png =
+        png_data_url(compare::heat_layer(c.color.per_pixel, 0, compare::HeatScale{}, c.classes));
+  });
+  maps.run([&] { depth_png = png_data_url(compare::depth_layer(c.classes)); });
+  maps.wait();
+  json images = {{"raycast", raycast_png},
+                 {"raster", raster_png},
+                 {"classes", classes_png},
+                 {"color_diff", color_png},
+                 {"depth_diff", depth_png}};
   const double maps_ms = ms_since(t2);
 
   json legend = json::array();

@@ -202,17 +202,22 @@ function drawOverlay(ctx) {
   }
 }
 
-function drawView(key) {
-  const canvas = document.querySelector(`canvas[data-view="${key}"]`);
-  const image = state.images[key];
-  if (!canvas || !image) return;
+// Draws an image into a canvas at the zoom, pixels kept sharp; returns the canvas's context.
+function paintCanvas(canvas, image) {
   canvas.width = image.naturalWidth;
   canvas.height = image.naturalHeight;
   canvas.style.width = `${image.naturalWidth * zoom()}px`;
   const ctx = canvas.getContext("2d");
   ctx.imageSmoothingEnabled = false;
   ctx.drawImage(image, 0, 0);
-  drawOverlay(ctx);
+  return ctx;
+}
+
+function drawView(key) {
+  const canvas = document.querySelector(`canvas[data-view="${key}"]`);
+  const image = state.images[key];
+  if (!canvas || !image) return;
+  drawOverlay(paintCanvas(canvas, image));
 }
 
 function drawAB() {
@@ -432,12 +437,7 @@ function drawSteps() {
     const canvas = document.querySelector(`canvas[data-step-view="${key}"]`);
     const image = state.step.images[key === "color" && outline ? "outlined" : key];
     if (!canvas || !image) continue;
-    canvas.width = image.naturalWidth;
-    canvas.height = image.naturalHeight;
-    canvas.style.width = `${image.naturalWidth * zoom()}px`;
-    const ctx = canvas.getContext("2d");
-    ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(image, 0, 0);
+    const ctx = paintCanvas(canvas, image);
     if (key !== "depth") drawOverlay(ctx);
   }
 }
