@@ -29,15 +29,17 @@ foreach(scene ${RAYSTER_EQUIVALENCE_SCENES})
   endforeach()
 endforeach()
 
-# The .ray test scenes (tests/ray/, docs/ray-format.md), every construct of the format: in
-# Phong only, the mode that interpolates the most (scenes/*.ray above get all three).
+# The .ray test scenes (tests/ray/, docs/ray-format.md), every construct of the format, in every
+# shading mode as the scenes above.
 file(GLOB RAYSTER_EQUIVALENCE_RAY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ray/*.ray)
 foreach(scene ${RAYSTER_EQUIVALENCE_RAY_TESTS})
   get_filename_component(name ${scene} NAME_WE)
-  add_test(NAME "equivalence ray/${name} phong"
-           COMMAND rayster compare ${scene} --shading phong --size ${RAYSTER_EQUIVALENCE_SIZE}
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/equivalence/ray-${name}-phong)
-  set_tests_properties("equivalence ray/${name} phong" PROPERTIES LABELS "equivalence")
+  foreach(mode flat gouraud phong)
+    add_test(NAME "equivalence ray/${name} ${mode}"
+             COMMAND rayster compare ${scene} --shading ${mode} --size ${RAYSTER_EQUIVALENCE_SIZE}
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/equivalence/ray-${name}-${mode})
+    set_tests_properties("equivalence ray/${name} ${mode}" PROPERTIES LABELS "equivalence")
+  endforeach()
 endforeach()
 
 # The mutation catalogue, by name (compare/mutations.h; `rayster compare --list-mutations`).
