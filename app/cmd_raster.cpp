@@ -82,11 +82,12 @@ void run_raster(RasterArgs& args) {
         raster::kMaxAnimationFrames, (scene.triangle_count() + std::size_t(args.every) - 1) /
                                              std::size_t(std::max(1, args.every)) +
                                          1);
-    check_memory_budget(pixels * (16 + 4 + 20 + 3 * 3 + 4 + 1 + 4) + frames * pixels * 12,
-                        args.render.budget,
-                        fmt::format("--steps at {}x{} ({} animation frames)", scene.image.width,
-                                    scene.image.height, frames),
-                        "--steps");
+    check_memory_budget(
+        pixels * (render_bytes_per_pixel(false) + 3 * 3 + 4 + 1 + 4) + frames * pixels * 12,
+        args.render.budget,
+        fmt::format("--steps at {}x{} ({} animation frames)", scene.image.width, scene.image.height,
+                    frames),
+        "--steps");
   }
   if (!args.steps.empty())  // raster/steps.h lists what --steps writes
     check_folder_not_inputs(

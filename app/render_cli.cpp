@@ -15,6 +15,15 @@
 
 namespace rayster::app {
 
+std::uint64_t render_bytes_per_pixel(bool aovs) {
+  // docs/hardening.md, "Memory budget": the colour buffer and the 8-bit image written from it
+  // (at most 4 channels); the hit buffer (depth, object, prim, two barycentrics); with AOVs their
+  // arrays (Z, objectID, primID, N) and the float EXR image made of them.
+  std::uint64_t bytes = sizeof(vec4) + 4 + 3 * sizeof(float) + 2 * sizeof(std::int32_t);
+  if (aovs) bytes += sizeof(float) + 2 * sizeof(std::int32_t) + sizeof(vec3) + 10 * sizeof(float);
+  return bytes;
+}
+
 namespace fs = std::filesystem;
 
 void add_render_options(CLI::App& cmd, RenderArgs& args) {
@@ -181,15 +190,10 @@ Scene prepare(RenderArgs& args) {
     scene.image.width = size->x;
     scene.image.height = size->y;
   }
-  // The buffers held at once (docs/hardening.md, "Memory budget"): the colour buffer (4
-  // floats) and the 8-bit image written from it; the hit buffer (depth, object, prim, two
-  // barycentrics); with AOVs their arrays (Z, objectID, primID, N: 6 x 4 bytes) and the
-  // float EXR image made of them (10 channels).
   args.budget = args.memory_budget.empty() ? default_memory_budget()
                                            : parse_byte_size(args.memory_budget, "--memory-budget");
   const std::uint64_t pixels = std::uint64_t(scene.image.width) * std::uint64_t(scene.image.height);
-  const std::uint64_t per_pixel = 16 + 4 + 20 + (args.needs_aovs() ? 24 + 40 : 0);
-  check_memory_budget(pixels * per_pixel, args.budget,
+  check_memory_budget(pixels * render_bytes_per_pixel(args.needs_aovs()), args.budget,
                       fmt::format("a {}x{} render{}", scene.image.width, scene.image.height,
                                   args.needs_aovs() ? " with AOVs" : ""),
                       size ? "--size" : "--memory-budget");

@@ -52,6 +52,10 @@ void add_render_options(CLI::App& cmd, RenderArgs& args);
 // --path fast|reference and --counters (the renderers with a reference path: raycast, raster).
 void add_path_options(CLI::App& cmd, RenderArgs& args);
 
+// The bytes a render holds per pixel at once (the memory budget's estimate); `aovs`: with
+// the AOV arrays and their EXR image.
+std::uint64_t render_bytes_per_pixel(bool aovs);
+
 // Parses the option strings (throws InputError for bad values), loads the scene, applies
 // --size, checks the explain pixel against the image, that the outputs can be written and
 // are none of the scene's files, and that the render's buffers fit the memory budget.
