@@ -511,8 +511,7 @@ TEST_CASE("the batch lighting agrees with the one-point reference to a stated bo
   // and differs by an ulp or two (2^-23 relative at most); the highlight max(n.h, 0)^s_m
   // multiplies a relative error by the exponent, at most 128 (GL's range). So a colour may
   // differ by up to 128 * 2 * 2^-23 = 3.1e-5; the rest (exp2f/log2f against powf, fused
-  // products) is a few ulp. Measured here: 5.0e-6 (largest with shininess 128 and 60.5);
-  // the renders' own check (tests/test_fragment_batch.cpp) sees less on the scenes.
+  // products) is a few ulp (the measured difference: docs/performance.md).
   INFO("largest difference " << max_error);
   CHECK(max_error <= 128.0f * 2.0f * 0x1p-23f);
   CHECK(max_error > 0.0f);  // they are different code (if not, this test is not needed)

@@ -7,8 +7,8 @@
 // triangle tests are watertight: every pixel sees the same object, and the same triangle
 // except for a ray through an edge two triangles of the object share, which hits both at the
 // same t: which one is kept depends on the order the BVH visits them in, which differs
-// between single rays and packets (a tie, as docs/compare.md calls it; measured: at most 17
-// of 23751 pixels in a scene). Depths and weights agree to within 2 ulps (measured: equal).
+// between single rays and packets (a tie, as docs/compare.md calls it; how many:
+// docs/performance.md). Depths and weights agree to within 2 ulps.
 // Without --robust Embree's faster triangle test may also let such a ray slip between the two
 // triangles in one path and not the other (a crack), so the test runs with --robust.
 #include <algorithm>
