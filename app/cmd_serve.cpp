@@ -153,15 +153,16 @@ std::vector<SceneEntry> collect_scenes(const std::vector<std::string>& inputs, b
 // ---- requests ---------------------------------------------------------------------------
 
 // What a request asks for: both renders, one pixel explained, or one step of an algorithm.
-enum class Api { Render, Explain, Step, Counters, Gl };
+enum class Api { Render, Explain, Step, Counters, Gl, Side };
 
 struct RenderRequest {
   const SceneEntry* scene = nullptr;
   std::string shading = "phong", interp = "perspective", cull = "none", size, mutation;
   std::vector<std::string> set;
-  std::optional<ivec2> pixel;  // /api/explain
+  std::optional<ivec2> pixel;  // /api/explain; /api/side (default: the image's centre)
   std::string renderer;        // /api/step: "raster" or "raycast"
-  int step = 0, every = 1;     // /api/step: after step * every triangles (tiles)
+  std::string unit = "tile";   // /api/step, the ray caster: "tile" or "pixel"
+  int step = 0, every = 1;     // /api/step: after step * every triangles (tiles, pixels)
 };
 
 std::string string_field(const json& body, const char* key, const std::string& fallback) {
@@ -179,7 +180,7 @@ int int_field(const json& body, const char* key) {
   if (!it->is_number_integer())
     throw HttpError{400, fmt::format("request: /{}: expected an integer, got {}", key, it->dump())};
   const auto v = it->get<long long>();
-  if (v < -1'000'000 || v > 1'000'000)
+  if (v < -100'000'000 || v > 100'000'000)
     throw HttpError{400, fmt::format("request: /{}: {} is out of range", key, v)};
   return int(v);
 }
@@ -200,12 +201,13 @@ RenderRequest parse_request(const std::string& text, const std::vector<SceneEntr
   static const std::vector<std::string> known{"scene", "shading",  "interp", "cull",
                                               "size",  "mutation", "set"};
   static const std::vector<std::string> explain_fields{"x", "y"};
-  static const std::vector<std::string> step_fields{"renderer", "step", "every"};
+  static const std::vector<std::string> step_fields{"renderer", "step", "every", "unit"};
   const auto in = [](const std::vector<std::string>& v, const std::string& key) {
     return std::find(v.begin(), v.end(), key) != v.end();
   };
   for (const auto& item : body.items())
-    if (!in(known, item.key()) && !(api == Api::Explain && in(explain_fields, item.key())) &&
+    if (!in(known, item.key()) &&
+        !((api == Api::Explain || api == Api::Side) && in(explain_fields, item.key())) &&
         !(api == Api::Step && in(step_fields, item.key())))
       throw HttpError{400, fmt::format("request: unknown field \"{}\"", item.key())};
 
@@ -239,13 +241,23 @@ RenderRequest parse_request(const std::string& text, const std::vector<SceneEntr
       r.set.push_back(s.get<std::string>());
     }
   }
-  if (api == Api::Explain) r.pixel = ivec2{int_field(body, "x"), int_field(body, "y")};
+  if (api == Api::Explain || (api == Api::Side && (body.contains("x") || body.contains("y"))))
+    r.pixel = ivec2{int_field(body, "x"), int_field(body, "y")};
   if (api == Api::Step) {
     r.renderer = string_field(body, "renderer", "raster");
     if (r.renderer != "raster" && r.renderer != "raycast")
       throw HttpError{400, fmt::format("request: /renderer: expected \"raster\" or \"raycast\", "
                                        "got \"{}\"",
                                        r.renderer.substr(0, 32))};
+    r.unit = string_field(body, "unit", r.unit);
+    if (r.unit != "tile" && r.unit != "pixel")
+      throw HttpError{400, fmt::format("request: /unit: expected \"tile\" or \"pixel\", got "
+                                       "\"{}\"",
+                                       r.unit.substr(0, 32))};
+    if (r.renderer == "raster" && body.contains("unit"))
+      throw HttpError{400,
+                      "request: /unit: the rasterizer steps by triangles (a unit is the "
+                      "ray caster's: \"tile\" or \"pixel\")"};
     r.step = int_field(body, "step");
     r.every = body.contains("every") ? int_field(body, "every") : 1;
     if (r.every < 1)
@@ -456,6 +468,120 @@ json explain_answer(const RenderRequest& r) {
           {"server_ms", ms_since(t0)}};
 }
 
+// The side view, lecture 01's picture live: the plane through the eye and the pixel's column
+// of the image plane (it holds every ray of that column, the pixel's among them), drawn with
+// eye depth d (along the view axis: the ray parameter t) across and eye-space y up. In it: the
+// eye at (0, 0); the frustum's top and bottom edges, the rays through the column's first and
+// last rows; the near plane (where the image plane is drawn) and the far plane; each
+// triangle's section with the plane (a segment: where the scene's real geometry meets it);
+// the pixel's ray from near to far and, from the ray caster's own explanation
+// (raycast::explain_pixel), where it crosses each triangle, the nearest marked. At most
+// kSideMaxSegments segments are sent (in submission order; the answer says how many there are).
+inline constexpr std::size_t kSideMaxSegments = 8000;
+
+json side_view(const Frame& frame, const raycast::EmbreeScene& embree, ivec2 pixel) {
+  const Camera& camera = frame.camera;
+  const auto eye_of = [&](vec3 p_world) {  // (d, y) of a point in the plane
+    const vec3 e = camera.world_to_eye(p_world);
+    return json::array({-e.z, e.y});
+  };
+  const auto slope = [&](vec2 p_image) {  // a ray's eye-space direction, scaled to d = 1
+    const vec3 d = vec3(camera.view() * vec4(camera.ray(p_image).direction, 0.0f));
+    return vec3(d.x / -d.z, d.y / -d.z, 1.0f);
+  };
+  const float cx = float(pixel.x) + 0.5f;
+  const vec3 ray_slope = slope({cx, float(pixel.y) + 0.5f});
+  const double top = slope({cx, 0.0f}).y, bottom = slope({cx, float(camera.height())}).y;
+  // The plane: x_eye = s d, i.e. g(p) = x + s z = 0 in eye space (d = -z).
+  const double s = ray_slope.x;
+
+  json segments = json::array();
+  std::size_t total = 0;
+  json objects = json::array();
+  for (std::size_t o = 0; o < frame.objects.size(); ++o) {
+    const ShadedObject& object = frame.objects[o];
+    std::vector<glm::dvec3> eye(object.vertex_count());
+    std::vector<double> g(object.vertex_count());
+    for (std::size_t v = 0; v < eye.size(); ++v) {
+      eye[v] = glm::dvec3(camera.world_to_eye(object.p_world[v]));
+      g[v] = eye[v].x + s * eye[v].z;
+    }
+    std::size_t cut = 0;
+    for (std::size_t t = 0; t < object.triangle_count(); ++t) {
+      const uvec3& idx = object.indices(t);
+      double points[2][2];
+      int n = 0;
+      for (int k = 0; k < 3 && n < 2; ++k) {
+        const unsigned a = idx[k], b = idx[(k + 1) % 3];
+        if ((g[a] > 0.0) == (g[b] > 0.0)) continue;
+        const glm::dvec3 p = eye[a] + (eye[b] - eye[a]) * (g[a] / (g[a] - g[b]));
+        points[n][0] = -p.z;
+        points[n][1] = p.y;
+        ++n;
+      }
+      if (n < 2) continue;
+      ++cut;
+      if (total++ >= kSideMaxSegments) continue;
+      segments.push_back({float(points[0][0]), float(points[0][1]), float(points[1][0]),
+                          float(points[1][1]), int(o), int(t),
+                          object.triangles[t].front_facing ? 1 : 0});
+    }
+    objects.push_back({{"object", int(o)},
+                       {"name", object.object->name},
+                       {"triangles", object.triangle_count()},
+                       {"cut", cut}});
+  }
+
+  const raycast::RayExplanation e = raycast::explain_pixel(embree, pixel);
+  json crossings = json::array();
+  for (std::size_t i = 0; i < e.crossings.size(); ++i) {
+    const raycast::Crossing& c = e.crossings[i];
+    crossings.push_back({{"at", eye_of(e.ray.at(c.t))},
+                         {"t", c.t},
+                         {"object", c.object},
+                         {"prim", c.prim},
+                         {"culled", c.culled},
+                         {"nearest", e.nearest && *e.nearest == i}});
+  }
+  const CameraSettings& c = camera.settings();
+  return {{"pixel", {pixel.x, pixel.y}},
+          {"plane", fmt::format("the plane through the eye and pixel column {} (x_eye = {:.4g} "
+                                "d): every ray of the column lies in it",
+                                pixel.x, s)},
+          {"camera",
+           {{"eye", to_json(c.eye)},
+            {"center", to_json(c.center)},
+            {"up", to_json(c.up)},
+            {"fovy", c.fovy},
+            {"near", c.near},
+            {"far", c.far}}},
+          {"frustum", {{"top", top}, {"bottom", bottom}, {"near", c.near}, {"far", c.far}}},
+          {"ray",
+           {{"from", eye_of(e.ray.at(e.ray.tnear))},
+            {"to", eye_of(e.ray.at(e.ray.tfar))},
+            {"slope", ray_slope.y},
+            {"tnear", e.ray.tnear},
+            {"tfar", e.ray.tfar}}},
+          {"crossings", crossings},
+          {"nearest", e.nearest ? json(*e.nearest) : json(nullptr)},
+          {"objects", objects},
+          {"segments", segments},
+          {"segments_total", total},
+          {"segments_max", kSideMaxSegments}};
+}
+
+json side_answer(const RenderRequest& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Job job = prepare_job(r);  // checks the pixel, when one is given
+  const ivec2 pixel =
+      r.pixel ? *r.pixel : ivec2{job.scene.image.width / 2, job.scene.image.height / 2};
+  const Frame frame(job.scene, job.options.raycast);
+  const raycast::EmbreeScene embree(frame, raycast::render_scene_options(frame, true));
+  json answer = side_view(frame, embree, pixel);
+  answer["server_ms"] = ms_since(t0);
+  return answer;
+}
+
 // Pixels whose colour differs between two framebuffers of the same size (every bit compared).
 std::size_t differing_pixels(const Framebuffer& a, const Framebuffer& b) {
   std::size_t n = 0;
@@ -470,9 +596,11 @@ std::size_t differing_pixels(const Framebuffer& a, const Framebuffer& b) {
 json step_answer(const RenderRequest& r) {
   const auto t0 = std::chrono::steady_clock::now();
   const Job job = prepare_job(r);
+  // Steps of whole triangles or tiles are capped as --steps caps its frames; pixel steps are
+  // not (an image has at most kServeMaxPixels, and no step is written to a file).
   const auto check_step = [&](std::size_t items, const char* what) {
     const std::size_t frames = step_frame_count(items, r.every);
-    if (frames > kMaxStepFrames)
+    if (frames > kMaxStepFrames && std::string_view(what) != "pixels")
       throw HttpError{400, fmt::format("--every: {} {} at --every {} make {} steps, more than "
                                        "the limit of {}; use --every {} or more",
                                        items, what, r.every, frames, kMaxStepFrames,
@@ -483,6 +611,10 @@ json step_answer(const RenderRequest& r) {
                                        r.step, frames, items, what, r.every)};
     return frames;
   };
+  // Step k shows items [first, done): first = (k - 1) every, done = min(k every, items).
+  const auto first_of = [&](std::size_t items) {
+    return r.step > 0 ? std::min(items, std::size_t(r.step - 1) * std::size_t(r.every)) : 0;
+  };
   json answer = {{"renderer", r.renderer}, {"step", r.step}, {"every", r.every}};
   Framebuffer stepped, one_shot;
   if (r.renderer == "raster") {
@@ -491,7 +623,7 @@ json step_answer(const RenderRequest& r) {
     const std::size_t triangles = stepper.triangle_count();
     const std::size_t frames = check_step(triangles, "triangles");
     const std::size_t end = std::min(triangles, std::size_t(r.step) * std::size_t(r.every));
-    stepper.draw_until(r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0);
+    stepper.draw_until(first_of(triangles));
     stepper.draw_until(end);
     stepped = stepper.shade();
     const OIIO::ImageBuf color = color_image(stepped);
@@ -506,7 +638,7 @@ json step_answer(const RenderRequest& r) {
     answer.update({{"steps", frames},
                    {"items", triangles},
                    {"done", end},
-                   {"first", r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0},
+                   {"first", first_of(triangles)},
                    {"drawn", drawn},
                    {"passed", stepper.step_passed()},
                    {"failed", stepper.step_failed()},
@@ -521,26 +653,43 @@ json step_answer(const RenderRequest& r) {
     const Frame frame(job.scene, job.options.raycast);
     const raycast::EmbreeScene embree(frame, raycast::render_scene_options(frame, true));
     raycast::TileStepper stepper(embree);
+    const bool by_pixel = r.unit == "pixel";
     const std::size_t tiles = stepper.tile_count();
-    const std::size_t frames = check_step(tiles, "tiles");
-    const std::size_t end = std::min(tiles, std::size_t(r.step) * std::size_t(r.every));
-    stepper.trace_until(r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0);
-    stepper.trace_until(end);
+    const std::size_t items = by_pixel ? stepper.pixel_count() : stepper.tile_count();
+    const std::size_t frames = check_step(items, by_pixel ? "pixels" : "tiles");
+    const std::size_t end = std::min(items, std::size_t(r.step) * std::size_t(r.every));
+    if (by_pixel) {
+      stepper.trace_pixels_until(first_of(items));
+      stepper.trace_pixels_until(end);
+    } else {
+      stepper.trace_until(first_of(items));
+      stepper.trace_until(end);
+    }
     stepped = stepper.shade();
     const OIIO::ImageBuf image = stepper.image();
     OIIO::ImageBuf outlined = image.copy(OIIO::TypeDesc::UINT8);
     stepper.outline(outlined);
-    json current = json::array();
-    for (std::size_t t = r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0; t < end; ++t) {
-      const Tile& tile = stepper.tiles()[t];
-      current.push_back({tile.x0, tile.y0, tile.x1, tile.y1});
+    json current = json::array();  // the tiles the step worked in
+    if (stepper.pixels_traced() > stepper.first_pixel()) {
+      for (std::size_t t = stepper.tile_of(stepper.first_pixel());
+           t <= stepper.tile_of(stepper.pixels_traced() - 1); ++t) {
+        const Tile& tile = stepper.tiles()[t];
+        current.push_back({tile.x0, tile.y0, tile.x1, tile.y1});
+      }
+      // The step's last ray: marked on the images and drawn in the side view.
+      const ivec2 last = stepper.pixel_at(stepper.pixels_traced() - 1);
+      answer["current"] = {last.x, last.y};
+      answer["side"] = side_view(frame, embree, last);
     }
     answer.update(
         {{"steps", frames},
-         {"items", tiles},
+         {"unit", r.unit},
+         {"items", items},
          {"done", end},
-         {"first", r.step > 0 ? end - std::min(end, std::size_t(r.every)) : 0},
+         {"first", first_of(items)},
          {"tiles", current},
+         {"tile_count", tiles},
+         {"pixels", stepper.pixel_count()},
          {"tile_size", raycast::kRaycastTileSize},
          {"rays", stepper.rays()},
          {"images", {{"color", png_data_url(image)}, {"outlined", png_data_url(outlined)}}}});
@@ -744,8 +893,8 @@ void run_serve(const ServeArgs& args) {
     std::string message =
         fmt::format("{} {}: {}", req.method, req.path.substr(0, 200),
                     res.status == 404 ? "no such page or API call (GET /, GET /api/scenes, "
-                                        "POST /api/render, POST /api/explain, POST /api/step, POST "
-                                        "/api/counters)"
+                                        "POST /api/render, POST /api/explain, POST /api/side, POST "
+                                        "/api/step, POST /api/counters, POST /api/gl)"
                                       : fmt::format("HTTP {}", res.status));
     if (res.status == 413)
       message = fmt::format("request: the body is larger than the limit ({} bytes)", kServeMaxBody);
@@ -793,6 +942,7 @@ void run_serve(const ServeArgs& args) {
                   : api == Api::Step     ? step_answer(r)
                   : api == Api::Counters ? counters_answer(r)
                   : api == Api::Gl       ? gl_answer(r)
+                  : api == Api::Side     ? side_answer(r)
                                          : render_answer(r));
       } catch (const HttpError& e) {
         send_error(res, e.status, e.message);
@@ -806,6 +956,7 @@ void run_serve(const ServeArgs& args) {
   server.Post("/api/step", work(Api::Step));
   server.Post("/api/counters", work(Api::Counters));
   server.Post("/api/gl", work(Api::Gl));
+  server.Post("/api/side", work(Api::Side));
 
   // Debian's libcpp-httplib is a compiled library that listens with a queue of 5 pending
   // connections (CPPHTTPLIB_LISTEN_BACKLOG, fixed when it was built). A class's burst of

@@ -8,9 +8,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -384,6 +386,160 @@ TEST_CASE("rayster serve steps through both algorithms to the one-shot render", 
   // The step fields belong to /api/step only.
   CHECK(post(port, "/api/render", json{{"scene", "overlap"}, {"step", 1}}).status == 400);
   CHECK(step("raycast", 0, 1).status == 200);
+  CHECK(server.stop() == 0);
+}
+
+TEST_CASE("rayster serve steps the ray caster pixel by pixel, in its tile order", "[serve]") {
+  Server server({scene("overlap.json")});
+  const int port = server.port();
+  const auto step = [&](const std::string& unit, int n, int every) {
+    return post(port, "/api/step",
+                json{{"scene", "overlap"},
+                     {"size", "150x100"},
+                     {"renderer", "raycast"},
+                     {"unit", unit},
+                     {"step", n},
+                     {"every", every}});
+  };
+  const Answer zero = step("pixel", 0, 1);
+  REQUIRE(zero.status == 200);
+  CHECK(zero.body["steps"] == 150 * 100);  // no --steps frame cap: nothing is written
+  CHECK(zero.body["rays"] == 0);
+  CHECK_FALSE(zero.body.contains("current"));
+  CHECK_FALSE(zero.body.contains("side"));
+  // The order: the first 4x4 packet row by row, then the packet to its right.
+  const std::vector<std::pair<int, json>> order{{1, {0, 0}}, {2, {1, 0}},  {5, {0, 1}},
+                                                {6, {1, 1}}, {16, {3, 3}}, {17, {4, 0}}};
+  for (const auto& [n, pixel] : order) {
+    INFO("step " << n);
+    const Answer a = step("pixel", n, 1);
+    REQUIRE(a.status == 200);
+    CHECK(a.body["rays"] == n);
+    CHECK(a.body["first"] == n - 1);
+    CHECK(a.body["current"] == pixel);
+    CHECK(a.body["tiles"] == json::array({json::array({0, 0, 64, 64})}));
+    // The side view of the step's last ray.
+    REQUIRE(a.body.contains("side"));
+    CHECK(a.body["side"]["pixel"] == pixel);
+  }
+  // A tile's last pixel: the same image as the tile step.
+  const Answer by_pixel = step("pixel", 64 * 64, 1);
+  const Answer by_tile = step("tile", 1, 1);
+  REQUIRE(by_pixel.status == 200);
+  REQUIRE(by_tile.status == 200);
+  CHECK(by_pixel.body["images"]["color"] == by_tile.body["images"]["color"]);
+  CHECK(by_pixel.body["current"] == json::array({63, 63}));
+  // Half a tile: not the tile's image (the test can fail).
+  CHECK(step("pixel", 2048, 1).body["images"]["color"] != by_tile.body["images"]["color"]);
+  // The last step, in steps that do not divide the image: the one-shot render.
+  for (int every : {1, 7, 4096}) {
+    INFO("every " << every);
+    const Answer last = step("pixel", (150 * 100 + every - 1) / every, every);
+    REQUIRE(last.status == 200);
+    CHECK(last.body["rays"] == 150 * 100);
+    CHECK(last.body["current"] == json::array({149, 99}));
+    CHECK(last.body["final"]["same_as_render"] == true);
+    CHECK(last.body["final"]["differ"] == 0);
+  }
+  // Bad units: 400 with one message.
+  const json bad_unit{{"scene", "overlap"}, {"renderer", "raycast"}, {"unit", "ray"}, {"step", 0}};
+  CHECK(post(port, "/api/step", bad_unit).body.value("error", "").find("/unit: expected") !=
+        std::string::npos);
+  const Answer raster_unit =
+      post(port, "/api/step",
+           json{{"scene", "overlap"}, {"renderer", "raster"}, {"unit", "pixel"}, {"step", 0}});
+  CHECK(raster_unit.status == 400);
+  CHECK(raster_unit.body.value("error", "").find("the rasterizer steps by triangles") !=
+        std::string::npos);
+  CHECK(post(port, "/api/step",
+             json{{"scene", "overlap"},
+                  {"size", "150x100"},
+                  {"renderer", "raycast"},
+                  {"unit", "pixel"},
+                  {"step", 15001}})
+            .status == 400);
+  CHECK(server.stop() == 0);
+}
+
+TEST_CASE("rayster serve draws the side view: sections, the ray, its crossings", "[serve]") {
+  Server server({scene("overlap.json")});
+  const int port = server.port();
+  const json base{{"scene", "overlap"}, {"size", "150x100"}};
+  // Without a pixel: the image's centre.
+  const Answer centre = post(port, "/api/side", base);
+  REQUIRE(centre.status == 200);
+  CHECK(centre.body["pixel"] == json::array({75, 50}));
+  json at = base;
+  at["x"] = 70;
+  at["y"] = 45;
+  const Answer side = post(port, "/api/side", at);
+  REQUIRE(side.status == 200);
+  const json& s = side.body;
+  CHECK(s["frustum"]["top"].get<double>() > 0.0);
+  CHECK(s["frustum"]["bottom"].get<double>() < 0.0);
+  CHECK(s["ray"]["from"][0].get<double>() == Approx(s["frustum"]["near"].get<double>()));
+  const double slope = s["ray"]["slope"];
+  CHECK(slope < s["frustum"]["top"].get<double>());
+  CHECK(slope > s["frustum"]["bottom"].get<double>());
+  REQUIRE(s["segments"].size() > 0);
+  CHECK(s["segments_total"].get<std::size_t>() == s["segments"].size());
+  // The crossings are the explanation's, and each lies on its triangle's section.
+  json explain_body = at;
+  const Answer e = post(port, "/api/explain", explain_body);
+  REQUIRE(e.status == 200);
+  const json& crossings = e.body["raycast"]["crossings"];
+  REQUIRE(crossings.size() >= 2);  // overlap.json: in and out of the cube, the sphere
+  REQUIRE(s["crossings"].size() == crossings.size());
+  CHECK(s["nearest"] == e.body["raycast"]["nearest"]);
+  for (std::size_t i = 0; i < crossings.size(); ++i) {
+    const json& c = s["crossings"][i];
+    INFO("crossing " << i << ": " << c.dump());
+    CHECK(c["object"] == crossings[i]["object"]);
+    CHECK(c["prim"] == crossings[i]["prim"]);
+    CHECK(c["t"] == crossings[i]["t"]);
+    CHECK(c["at"][0].get<double>() == Approx(c["t"].get<double>()).epsilon(1e-4));
+    // On the ray: y = slope d.
+    CHECK(c["at"][1].get<double>() == Approx(slope * c["t"].get<double>()).margin(1e-4));
+    double nearest_distance = 1e30;
+    for (const json& g : s["segments"]) {
+      if (g[4] != c["object"] || g[5] != c["prim"]) continue;
+      const double ax = g[0], ay = g[1], bx = g[2], by = g[3];
+      const double px = c["at"][0], py = c["at"][1];
+      const double len2 = (bx - ax) * (bx - ax) + (by - ay) * (by - ay);
+      const double u = std::clamp(((px - ax) * (bx - ax) + (py - ay) * (by - ay)) / len2, 0.0, 1.0);
+      nearest_distance =
+          std::min(nearest_distance, std::hypot(px - ax - u * (bx - ax), py - ay - u * (by - ay)));
+    }
+    CHECK(nearest_distance < 1e-3);
+  }
+  // Bad requests: 4xx with one message, as /api/explain's.
+  struct Case {
+    json body;
+    int status;
+    std::string phrase;
+  };
+  const std::vector<Case> cases{
+      {{{"scene", "overlap"}, {"size", "150x100"}, {"x", 150}, {"y", 0}},
+       400,
+       "--explain: pixel 150,0 is outside the 150x100 image"},
+      {{{"scene", "overlap"}, {"x", 3}}, 400, "missing field \"y\""},
+      {{{"scene", "overlap"}, {"x", "3"}, {"y", 1}}, 400, "/x: expected an integer"},
+      {{{"scene", "overlap"}, {"step", 1}}, 400, "unknown field \"step\""},
+      {{{"scene", "../scenes/overlap.json"}}, 404, "unknown scene"},
+      {{{"scene", "overlap"}, {"set", {"/camera/fovy=500"}}}, 400, "/camera/fovy"},
+      {{{"scene", "overlap"}, {"size", "3000x3000"}}, 413, "larger than the viewer's limit"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.body.dump());
+    const Answer a = post(port, "/api/side", c.body);
+    CHECK(a.status == c.status);
+    const std::string message = a.body.value("error", "");
+    INFO(message);
+    CHECK(message.find(c.phrase) != std::string::npos);
+    CHECK(message.find('\n') == std::string::npos);
+  }
+  CHECK(post(port, "/api/side", std::string("{x")).status == 400);
+  CHECK(post(port, "/api/side", base).status == 200);  // still serving
   CHECK(server.stop() == 0);
 }
 

@@ -311,6 +311,7 @@ async function render() {
     showResult(answer);
     redrawAll();
     if (state.pixel) explain(...state.pixel);
+    else loadSide();
     document.body.dataset.rendered = String(sequence);
     loadCounters(sequence);
     if (state.listing.gl) loadGl(sequence);
@@ -410,11 +411,15 @@ const STEP_VIEWS = {
   raster: [["color", "colour buffer so far (the shared fragment stage on the visibility buffer)"],
            ["mask", "this step's fragments: green passed the depth test, red failed"],
            ["depth", "z-buffer (eye depth, scale fitted to the visible depths)"]],
-  raycast: [["color", "the image so far (checkerboard: no ray yet)"]],
+  raycast: [["color", "the image so far (checkerboard: no ray yet; yellow: the step's tile, cross: its last ray)"]],
 };
 
 function stepRenderer() {
   return document.querySelector('input[name="step-renderer"]:checked').value;
+}
+
+function stepUnit() {
+  return stepRenderer() === "raycast" ? $("step-unit").value : "triangle";
 }
 
 function buildStepViews() {
@@ -439,6 +444,19 @@ function drawSteps() {
     if (!canvas || !image) continue;
     const ctx = paintCanvas(canvas, image);
     if (key !== "depth") drawOverlay(ctx);
+    const current = state.step.answer && state.step.answer.current;
+    if (current && outline && stepRenderer() === "raycast") {  // the step's last ray: a cross
+      const [x, y] = current;
+      ctx.save();
+      ctx.strokeStyle = "#ffd24d";
+      ctx.beginPath();
+      ctx.moveTo(x + 0.5, y - 5); ctx.lineTo(x + 0.5, y + 6);
+      ctx.moveTo(x - 5, y + 0.5); ctx.lineTo(x + 6, y + 0.5);
+      ctx.stroke();
+      ctx.fillStyle = "#ff2bd6";
+      ctx.fillRect(x, y, 1, 1);
+      ctx.restore();
+    }
   }
 }
 
@@ -446,6 +464,7 @@ function drawSteps() {
 function stepCount(r) {
   const every = Math.max(1, Math.floor(Number($("step-every").value) || 1));
   const items = stepRenderer() === "raster" ? r.triangles
+    : stepUnit() === "pixel" ? r.width * r.height
     : Math.ceil(r.width / state.listing.limits.raycast_tile_size) *
       Math.ceil(r.height / state.listing.limits.raycast_tile_size);
   return Math.ceil(items / every);
@@ -464,7 +483,7 @@ function stepText(a) {
   if (a.step === 0) {
     info.append(a.renderer === "raster"
       ? `Before the first triangle: the z-buffer cleared to FAR, no fragments. ${a.items} triangles to draw.`
-      : `Before the first ray: ${a.items} tiles of ${a.tile_size}x${a.tile_size} pixels to trace.`);
+      : `Before the first ray: ${a.pixels} pixels in ${a.tile_count} tiles of ${a.tile_size}x${a.tile_size} pixels to trace.`);
   } else if (a.renderer === "raster") {
     const names = a.drawn.map((t) => `${t.object_name || "object " + t.object} prim ${t.prim}`);
     info.append(`Triangle${a.done - a.first > 1 ? "s" : ""} ${range} of ${a.items} (submission order)` +
@@ -474,6 +493,15 @@ function stepText(a) {
                 el("span", `${a.failed} failed`, { class: "fail-text" }), ". ");
     info.append(`Depth colour scale: eye depth ${fmt(a.depth_range[0])} (bright) .. ` +
       `${fmt(a.depth_range[1])} (dark), the depths visible in the final image; grey: FAR.`);
+  } else if (a.unit === "pixel") {
+    const t = a.tiles[a.tiles.length - 1];
+    const c = a.current;
+    info.append(`Pixel${a.done - a.first > 1 ? "s" : ""} ${range} of ${a.items} in the ray caster's order` +
+      (c ? ` (last: pixel ${c[0]}, ${c[1]}` : "") +
+      (t ? `, in the tile x ${t[0]}..${t[2] - 1}, y ${t[1]}..${t[3] - 1})` : c ? ")" : "") +
+      `: ${a.rays} rays cast so far, one per pixel, each intersected with every object. ` +
+      `Tile by tile; in a tile by 4x4 blocks, row by row; in a block row by row. The 16 rays of a block ` +
+      `go to Embree as one packet; the page hands their answers out one by one.`);
   } else {
     const t = a.tiles[a.tiles.length - 1];
     info.append(`Tile${a.tiles.length > 1 ? "s" : ""} ${range} of ${a.items}` +
@@ -498,7 +526,9 @@ async function loadStep(step) {
   const renderer = stepRenderer();
   const every = Math.max(1, Math.floor(Number($("step-every").value) || 1));
   try {
-    const a = await post("/api/step", { ...requestBody(), renderer, step, every });
+    const body = { ...requestBody(), renderer, step, every };
+    if (renderer === "raycast") body.unit = stepUnit();
+    const a = await post("/api/step", body);
     if (sequence !== state.step.sequence) return false;
     const images = {};
     for (const [key, src] of Object.entries(a.images)) images[key] = await loadImage(src);
@@ -508,11 +538,15 @@ async function loadStep(step) {
     const slider = $("step-slider");
     slider.max = String(a.steps);
     slider.value = String(a.step);
+    const unit = a.renderer === "raster" ? "triangle" : a.unit;
     $("step-label").textContent = `step ${a.step} of ${a.steps}` +
-      ` (${a.every} ${a.renderer === "raster" ? "triangle" : "tile"}${a.every > 1 ? "s" : ""} a step; server ${a.server_ms.toFixed(0)} ms)`;
+      ` (${a.every} ${unit}${a.every > 1 ? "s" : ""} a step; server ${a.server_ms.toFixed(0)} ms)`;
     stepText(a);
     drawSteps();
-    document.body.dataset.stepped = `${a.renderer}:${a.step}:${a.steps}`;
+    const sideBox = $("step-side");
+    sideBox.hidden = !a.side;
+    if (a.side) drawSide($("step-side-view"), $("step-side-legend"), $("step-side-caption"), a.side);
+    document.body.dataset.stepped = `${a.renderer}${a.renderer === "raycast" ? "-" + a.unit : ""}:${a.step}:${a.steps}`;
     return true;
   } catch (error) {
     if (sequence === state.step.sequence) {
@@ -555,6 +589,10 @@ function setupSteps() {
   $("step-play").addEventListener("click", play);
   slider.addEventListener("change", () => go(Number(slider.value)));
   $("step-every").addEventListener("change", () => go(0));
+  $("step-unit").addEventListener("change", () => {
+    $("step-every").value = "1";
+    if (stepRenderer() === "raycast") go(0);
+  });
   $("step-outline").addEventListener("change", drawSteps);
   for (const r of document.querySelectorAll('input[name="step-renderer"]'))
     r.addEventListener("change", () => {
@@ -562,6 +600,144 @@ function setupSteps() {
       buildStepViews();
       go(0);
     });
+}
+
+// ---- side view -------------------------------------------------------------------------
+
+// Lecture 01's picture, live (POST /api/side; the server computes it, cmd_serve.cpp's
+// side_view): the plane through the eye and the pixel's image column, eye depth d across, eye
+// y up, in one scale (angles are true). Only what the answer holds is drawn, and the legend
+// lists only what is drawn.
+const SVG = "http://www.w3.org/2000/svg";
+const OBJECT_COLOURS = ["#7fb2ff", "#ffb36b", "#9be08a", "#e58fe0", "#f0e070", "#74d7d0", "#ff8a8a", "#b9a4ff"];
+
+function svgEl(tag, attrs = {}, text) {
+  const e = document.createElementNS(SVG, tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+function drawSide(svg, legendBox, caption, side) {
+  const W = 720, H = 360, margin = 24;
+  svg.replaceChildren();
+  svg.setAttribute("viewBox", `0 0 ${W} ${H}`);
+  svg.setAttribute("width", W);
+  svg.setAttribute("height", H);
+  svg.dataset.pixel = side.pixel.join(",");
+  svg.dataset.crossings = String(side.crossings.length);
+  const f = side.frustum;
+  // The extent: the eye, the image plane, the geometry and the crossings, centred; the far
+  // plane only when it is near them (a far of 100 would squash the scene to a few pixels).
+  // The frustum's edges run on to the edge of the picture.
+  let dhi = f.near * 1.5, dlo = 0, yhi = f.top * f.near, ylo = f.bottom * f.near;
+  const grow = (d, y) => {
+    dhi = Math.max(dhi, d); dlo = Math.min(dlo, d); yhi = Math.max(yhi, y); ylo = Math.min(ylo, y);
+  };
+  for (const s of side.segments) { grow(s[0], s[1]); grow(s[2], s[3]); }
+  for (const c of side.crossings) grow(c.at[0], c.at[1]);
+  dhi = Math.min(f.far, dhi);
+  if (f.far <= dhi * 1.25) grow(f.far, 0);
+  dlo = Math.max(dlo, -dhi * 0.5);
+  const k = Math.min((W - 2 * margin) / (dhi - dlo), (H - 2 * margin) / ((yhi - ylo) || 1));
+  const d0 = (dlo + dhi) / 2 - W / 2 / k, y0 = (ylo + yhi) / 2;  // d at the left edge; y at the middle
+  const X = (d) => (d - d0) * k;
+  const Y = (y) => H / 2 - (y - y0) * k;
+  const dright = d0 + W / k;  // d at the right edge
+  const legend = [];
+  const line = (da, ya, db, yb, attrs) => svg.append(svgEl("line", { x1: X(da), y1: Y(ya), x2: X(db), y2: Y(yb), ...attrs }));
+
+  // The frustum: the column's top and bottom rays from the eye, near to far.
+  const end = Math.min(f.far, dright);
+  svg.append(svgEl("polygon", {
+    points: [[f.near, f.top * f.near], [end, f.top * end], [end, f.bottom * end], [f.near, f.bottom * f.near]]
+      .map(([d, y]) => `${X(d)},${Y(y)}`).join(" "),
+    fill: "#2c3340", "data-kind": "frustum",
+  }));
+  line(0, 0, end, f.top * end, { stroke: "#6d7a90", "stroke-dasharray": "4 3" });
+  line(0, 0, end, f.bottom * end, { stroke: "#6d7a90", "stroke-dasharray": "4 3" });
+  const fovy = side.camera.fovy;
+  legend.push(["frustum: the top and bottom rows' rays (fovy " + fmt(fovy) + "°), near to far", "#2c3340", "box"]);
+  // The near plane, where the image plane is drawn, and the far plane when it is in view.
+  line(f.near, f.bottom * f.near, f.near, f.top * f.near, { stroke: "#e4e4e4", "stroke-width": 2, "data-kind": "image-plane" });
+  legend.push([`image plane, on the near plane (d = near = ${fmt(f.near)})`, "#e4e4e4", "line"]);
+  if (f.far <= dright) {
+    line(f.far, f.bottom * f.far, f.far, f.top * f.far, { stroke: "#aab", "stroke-width": 2, "data-kind": "far" });
+    legend.push([`far plane (d = far = ${fmt(f.far)})`, "#aab", "line"]);
+  } else {
+    svg.append(svgEl("text", { x: W - margin, y: margin - 8, "text-anchor": "end" }, `far = ${fmt(f.far)}: beyond the right edge`));
+  }
+
+  // The scene's real geometry: each triangle's section with the plane.
+  const drawn = new Map();
+  for (const s of side.segments) {
+    const colour = OBJECT_COLOURS[s[4] % OBJECT_COLOURS.length];
+    line(s[0], s[1], s[2], s[3], { stroke: colour, "stroke-width": 1.5, "data-kind": "segment" });
+    drawn.set(s[4], colour);
+  }
+  for (const o of side.objects)
+    if (drawn.has(o.object))
+      legend.push([`object ${o.object} ${o.name}: ${o.cut} of its ${o.triangles} triangles cut by the plane`, drawn.get(o.object), "line"]);
+
+  // The pixel's ray: from the eye to the near plane (not searched), then near to far.
+  const r = side.ray;
+  line(0, 0, r.from[0], r.from[1], { stroke: "#ff2bd6", "stroke-dasharray": "2 3" });
+  line(r.from[0], r.from[1], r.to[0], r.to[1], { stroke: "#ff2bd6", "stroke-width": 2, "data-kind": "ray" });
+  legend.push([`the ray of pixel (${side.pixel.join(", ")}), searched for t in [near, far] (dotted: eye to near)`, "#ff2bd6", "line"]);
+  svg.append(svgEl("circle", { cx: X(r.from[0]), cy: Y(r.from[1]), r: 3, fill: "#ff2bd6" }));
+  legend.push(["where the ray leaves the pixel on the image plane", "#ff2bd6", "dot"]);
+
+  // The crossings (the ray caster's explanation), the nearest marked.
+  let any = false, culled = false;
+  side.crossings.forEach((c) => {
+    if (c.nearest) return;
+    any = true;
+    culled ||= c.culled;
+    svg.append(svgEl("circle", { cx: X(c.at[0]), cy: Y(c.at[1]), r: 4, fill: c.culled ? "none" : "#ffd24d",
+                                 stroke: "#ffd24d", "data-kind": "crossing", "data-t": c.t }));
+  });
+  const nearest = side.crossings.find((c) => c.nearest);
+  if (any) legend.push(["a crossing of the ray with a triangle" + (culled ? " (hollow: culled, --cull back)" : ""), "#ffd24d", "dot"]);
+  if (nearest) {
+    svg.append(svgEl("circle", { cx: X(nearest.at[0]), cy: Y(nearest.at[1]), r: 7, fill: "none", stroke: "#4ddc60",
+                                 "stroke-width": 3, "data-kind": "nearest", "data-t": nearest.t }));
+    svg.append(svgEl("text", { x: X(nearest.at[0]) + 9, y: Y(nearest.at[1]) - 9 },
+                     `nearest: object ${nearest.object} prim ${nearest.prim}, t = ${fmt(nearest.t)}`));
+    legend.push(["the nearest crossing: what the pixel shows", "#4ddc60", "dot"]);
+  }
+  // The eye.
+  svg.append(svgEl("circle", { cx: X(0), cy: Y(0), r: 4, fill: "#fff", "data-kind": "eye" }));
+  svg.append(svgEl("text", { x: X(0) - 4, y: Y(0) + 16, "text-anchor": "middle" }, "eye"));
+  legend.push([`the eye (${vec(side.camera.eye)})`, "#fff", "dot"]);
+  svg.append(svgEl("text", { x: W - margin, y: H - 6, "text-anchor": "end" }, "d: eye depth (= the ray's t) →"));
+  svg.append(svgEl("text", { x: 4, y: 12 }, "↑ y (eye space, up)"));
+
+  legendBox.replaceChildren();
+  for (const [text, colour, kind] of legend) {
+    const item = el("span");
+    const swatch = el("span", undefined, { class: `swatch ${kind}` });
+    swatch.style.background = colour;
+    item.append(swatch, text);
+    legendBox.append(item);
+  }
+  const shown = side.segments.length < side.segments_total
+    ? ` Showing ${side.segments.length} of ${side.segments_total} sections (the first in submission order; the viewer sends at most ${side.segments_max}).`
+    : "";
+  caption.textContent = `In ${side.plane}: eye depth d across, eye y up, one scale (angles are true). ` +
+    `${side.crossings.length} crossing${side.crossings.length === 1 ? "" : "s"} between near and far.` + shown;
+}
+
+async function loadSide(x, y) {
+  try {
+    const body = requestBody();
+    if (x !== undefined) Object.assign(body, { x, y });
+    const side = await post("/api/side", body);
+    if (x !== undefined && (!state.pixel || state.pixel[0] !== x || state.pixel[1] !== y)) return;
+    drawSide($("side-view"), $("side-legend"), $("side-caption"), side);
+    document.body.dataset.side = side.pixel.join(",");
+  } catch (error) {
+    $("side-caption").textContent = `side view: ${error.message}`;
+  }
 }
 
 // ---- explain ---------------------------------------------------------------------------
@@ -636,15 +812,31 @@ function raycastPanel(e, command) {
     ["objectID", nearest ? String(nearest.object) : "background", { "data-field": "object" }],
     ["primID", nearest ? String(nearest.prim) : "background", { "data-field": "prim" }],
     ["depth", nearest ? fmt(nearest.t) : "-", { "data-field": "depth" }],
+    ["render's hit", e.render_hit ? `object ${e.render_hit.object}, prim ${e.render_hit.prim}, Z ${fmt(e.render_hit.depth)}` : "background",
+     { "data-field": "render_hit" }],
     ["matches the render", String(e.matches_render)],
+    ["tie", e.tie ? "yes: another crossing at the nearest t (a shared edge or vertex); the render keeps the one Embree reported first" : "no",
+     { "data-field": "tie" }],
   ]));
   box.append(el("h4", "2. every crossing, by t   3. the nearest is kept"));
-  box.append(table(["t", "object", "prim", "b1", "b2", "facing", "culled", ""],
+  const crossings = table(["#", "t", "object", "prim", "b1", "b2", "point (world)", "facing", "culled", ""],
     e.crossings.map((c, i) => ({
-      cells: [fmt(c.t), `${c.object} ${c.object_name}`, String(c.prim), fmt(c.b1), fmt(c.b2), c.facing,
-              c.culled ? "yes" : "", i === e.nearest ? "nearest" : ""],
+      cells: [String(i + 1), fmt(c.t), `${c.object} ${c.object_name}`, String(c.prim), fmt(c.b1), fmt(c.b2), vec(c.point),
+              c.facing, c.culled ? "yes" : "", i === e.nearest ? "nearest" : ""],
       className: i === e.nearest ? "nearest" : "",
-    }))));
+    })));
+  crossings.dataset.table = "crossings";
+  box.append(crossings);
+  box.append(el("h4", "2. intersect ray with each object: what the ray does with every object of the scene"));
+  const objects = table(["object", "name", "triangles", "crossings (#)", "the ray"],
+    e.objects.map((o) => ({
+      cells: [String(o.object), o.object_name, String(o.triangles),
+              o.crossings.map((i) => `#${i + 1}`).join(", "),
+              o.missed ? "missed" : `crossed ${o.crossings.length}x, nearest t = ${fmt(e.crossings[o.crossings[0]].t)}`],
+      className: o.missed ? "missed" : "",
+    })));
+  objects.dataset.table = "objects";
+  box.append(objects);
   box.append(shadingPanel(e.shading));
   box.append(el("pre", command));
 }
@@ -670,23 +862,52 @@ function rasterPanel(e, command) {
     for (const p of t.pieces) {
       const test = p.depth_test;
       const verdict = t.culled ? "culled" : !p.covered ? "-" : test ? (test.passed ? "pass" : "fail") : "drawn";
+      const c = t.clipping;
+      const clipping = c.trivially_accepted ? "inside" :
+        c.cut_by ? `cut at ${c.cut_by}: ${c.pieces} piece${c.pieces === 1 ? "" : "s"}` :
+        c.outside ? `outside ${c.outside}, not cut` : `${c.pieces} pieces`;
       rows.push({
-        cells: [String(t.sequence), `${t.object} ${t.object_name}`, String(t.prim),
-                p.edges.map((x) => fmt(x.value) + (x.inside ? "" : "✗")).join(" "),
+        cells: [String(t.sequence), `${t.object} ${t.object_name}`, String(t.prim), clipping,
+                (p.edges || []).map((x) => fmt(x.value) + (x.inside ? "" : "✗")).join(" "),
                 p.covered ? "inside" : "outside", fmt(p.window_depth),
                 test ? fmt(test.stored) : "", verdict, i === e.winner ? "winner" : ""],
         className: i === e.winner ? "winner" : verdict === "fail" ? "fail" : "",
       });
     }
   });
-  box.append(table(["#", "object", "prim", "edge values e0 e1 e2", "fill rule", "depth",
-                    "z-buffer before", "depth test", ""], rows));
+  const history = table(["#", "object", "prim", "clipping", "edge values e0 e1 e2", "fill rule", "depth",
+                         "z-buffer before", "depth test", ""], rows);
+  history.dataset.table = "history";
+  box.append(history);
+  // The z plane of each piece that reached the pixel: its steps per pixel, and the incremental
+  // step to the next pixel right against the plane evaluated there directly.
+  const planes = [];
+  e.triangles.forEach((t) => {
+    for (const p of t.pieces) {
+      if (!p.z_plane) continue;
+      const z = p.z_plane;
+      planes.push({
+        cells: [String(t.sequence), `${t.object} ${t.object_name}`, String(t.prim), fmt(p.window_depth),
+                fmt(z.dzdx), fmt(z.dzdy), z.right_stepped.toPrecision(10), z.right_direct.toPrecision(10),
+                z.equal ? "equal" : "differ", z.equal_as_float ? "equal" : "differ"],
+        className: z.equal_as_float ? "" : "fail",
+      });
+    }
+  });
+  if (planes.length) {
+    box.append(el("h4", "The depth plane: z(x + 1, y) = z + dz/dx, one pixel right, stepped and direct"));
+    const t = table(["#", "object", "prim", "z (window)", "dz/dx", "dz/dy", "z + dz/dx", "plane at x + 1",
+                     "in double", "as float"], planes);
+    t.dataset.table = "z_plane";
+    box.append(t);
+  }
   box.append(shadingPanel(e.shading));
   box.append(el("pre", command));
 }
 
 async function explain(x, y) {
   state.pixel = [x, y];
+  loadSide(x, y);
   try {
     const e = await post("/api/explain", { ...requestBody(), x, y });
     if (state.pixel[0] !== x || state.pixel[1] !== y) return;

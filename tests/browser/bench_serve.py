@@ -22,3 +22,6 @@ report("counters", [post("/api/counters", {"scene": "default", "shading": shadin
 # One step of each algorithm (the page's default: 13 triangles a step, 394 steps; 80 tiles).
 report("step: raster", [post("/api/step", {"scene": "default", "renderer": "raster", "every": 13, "step": 1 + (i * 37) % 394})["server_ms"] for i in range(n)])
 report("step: raycast", [post("/api/step", {"scene": "default", "renderer": "raycast", "step": 1 + (i * 7) % 80})["server_ms"] for i in range(n)])
+report("side view", [post("/api/side", {"scene": "default", "x": 320, "y": 200 + i})["server_ms"] for i in range(n)])
+# A pixel step (one ray a step) at pixels spread over the image; its answer holds its side view.
+report("step: raycast pixel", [post("/api/step", {"scene": "default", "renderer": "raycast", "unit": "pixel", "step": 1 + (i * 10007) % 307200})["server_ms"] for i in range(n)])

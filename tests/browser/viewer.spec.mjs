@@ -8,14 +8,17 @@ import fs from "node:fs";
 
 const rayster = process.env.RAYSTER_BINARY || path.resolve("../../build/release/rayster");
 const out = process.env.RAYSTER_BROWSER_OUT || "test-results";
-const sceneFile = path.resolve(path.dirname(new URL(import.meta.url).pathname), "../../scenes/default.json");
+const repo = path.resolve(path.dirname(new URL(import.meta.url).pathname), "../..");
+const sceneFile = path.join(repo, "scenes/default.json");
 
 let server, url;
 
 test.beforeAll(async () => {
   fs.mkdirSync(out, { recursive: true });
-  server = spawn(rayster, ["serve", "--port", "0", "-q", sceneFile, path.dirname(sceneFile) + "/overlap.json"],
-                 { stdio: ["ignore", "pipe", "inherit"] });
+  // From the repository with relative paths, as a user runs it: the page's command lines
+  // (and the screenshots) name scenes/default.json, not a path of this machine.
+  server = spawn(path.resolve(rayster), ["serve", "--port", "0", "-q", "scenes/default.json", "scenes/overlap.json"],
+                 { stdio: ["ignore", "pipe", "inherit"], cwd: repo });
   url = await new Promise((resolve, reject) => {
     let text = "";
     server.stdout.on("data", (d) => {
@@ -88,6 +91,44 @@ test("load, pick a scene, click a pixel: both panels agree with --explain --json
   // Every crossing of the ray is a row, the nearest marked.
   await expect(page.locator("#panel-raycast tr.nearest")).toHaveCount(1);
   await expect(page.locator("#panel-raycast table").first().locator("tr")).toHaveCount(a.crossings.length + 1);
+  // The panels' other fields: every object of the scene on the ray ("intersect ray with each
+  // object"), the render's hit, the rasterizer's depth plane one pixel right.
+  const objects = page.locator('#panel-raycast table[data-table="objects"] tr');
+  await expect(objects).toHaveCount(a.objects.length + 1);
+  for (const [i, o] of a.objects.entries()) {
+    const cells = objects.nth(i + 1).locator("td");
+    await expect(cells.nth(0)).toHaveText(String(o.object));
+    await expect(cells.nth(3)).toHaveText(o.crossings.map((k) => `#${k + 1}`).join(", "));
+    if (o.missed) await expect(cells.nth(4)).toHaveText("missed");
+    else await expect(cells.nth(4)).toContainText(`crossed ${o.crossings.length}x, nearest t = ${short(a.crossings[o.crossings[0]].t)}`);
+  }
+  expect(a.objects.some((o) => o.missed)).toBe(true);  // the default scene: some object is missed
+  expect(await field("raycast", "render_hit")).toBe(`object ${a.render_hit.object}, prim ${a.render_hit.prim}, Z ${short(a.render_hit.depth)}`);
+  const planes = b.triangles.flatMap((t) => t.pieces.filter((p) => p.z_plane).map((p) => ({ t, p })));
+  expect(planes.length).toBeGreaterThan(0);
+  const planeRows = page.locator('#panel-raster table[data-table="z_plane"] tr');
+  await expect(planeRows).toHaveCount(planes.length + 1);
+  for (const [i, { t, p }] of planes.entries()) {
+    const cells = planeRows.nth(i + 1).locator("td");
+    await expect(cells.nth(0)).toHaveText(String(t.sequence));
+    await expect(cells.nth(2)).toHaveText(String(t.prim));
+    await expect(cells.nth(4)).toHaveText(short(p.z_plane.dzdx));
+    await expect(cells.nth(5)).toHaveText(short(p.z_plane.dzdy));
+    await expect(cells.nth(6)).toHaveText(p.z_plane.right_stepped.toPrecision(10));
+    await expect(cells.nth(7)).toHaveText(p.z_plane.right_direct.toPrecision(10));
+    await expect(cells.nth(9)).toHaveText(p.z_plane.equal_as_float ? "equal" : "differ");
+  }
+  // The side view: the clicked pixel's ray, its crossings on it, the nearest marked.
+  await page.waitForFunction((p) => document.body.dataset.side === p, at);
+  const side = page.locator("#side-view");
+  await expect(side.locator('line[data-kind="ray"]')).toHaveCount(1);
+  await expect(side.locator('[data-kind="eye"]')).toHaveCount(1);
+  await expect(side.locator('[data-kind="image-plane"]')).toHaveCount(1);
+  expect(await side.locator('line[data-kind="segment"]').count()).toBeGreaterThan(10);
+  await expect(side.locator('circle[data-kind="crossing"]')).toHaveCount(a.crossings.length - 1);
+  await expect(side.locator('circle[data-kind="nearest"]')).toHaveAttribute("data-t", String(nearest.t));
+  await expect(page.locator("#side-legend")).toContainText(`the ray of pixel (${x}, ${y})`);
+  await page.locator("#side").screenshot({ path: `${out}/viewer-side.png` });
   await page.locator("#explain").screenshot({ path: `${out}/viewer-explain.png` });
   await page.evaluate(() => window.scrollTo(0, 0));
   await page.screenshot({ path: `${out}/viewer-clicked.png` });
@@ -148,7 +189,7 @@ test("a bad override shows the loader's message; a good one shows as a command l
   await page.fill("#edits", "/camera/near=-1");
   await page.click("#apply-edits");
   await expect(page.locator("#error")).toHaveText(
-    "/work/wt/i16/scenes/default.json: /camera/near: expected a positive number, got -1 (--set /camera/near=-1)".replace("/work/wt/i16/scenes/default.json", sceneFile));
+    "scenes/default.json: /camera/near: expected a positive number, got -1 (--set /camera/near=-1)");
   await page.screenshot({ path: `${out}/viewer-error.png` });
   await page.fill("#edits", "");
   await page.click("#apply-edits");
@@ -216,7 +257,7 @@ test("step the rasterizer to the end: the image is the one-shot render", async (
 
   // The ray caster, tile by tile: play a few tiles, then the end.
   await page.check('input[name="step-renderer"][value="raycast"]');
-  await page.waitForFunction(() => (document.body.dataset.stepped || "").startsWith("raycast:0:"));
+  await page.waitForFunction(() => (document.body.dataset.stepped || "").startsWith("raycast-tile:0:"));
   const tiles = Number((await page.evaluate(() => document.body.dataset.stepped)).split(":")[2]);
   expect(tiles).toBe(10 * 8);  // 640x480 in 64x64 tiles
   await page.click("#step-play");
@@ -226,6 +267,58 @@ test("step the rasterizer to the end: the image is the one-shot render", async (
   await expect(page.locator("#step-info")).toContainText("rays cast so far");
   await page.locator("#steps").screenshot({ path: `${out}/viewer-steps-raycast.png` });
   await page.click("#step-last");
-  await page.waitForFunction((n) => document.body.dataset.stepped === `raycast:${n}:${n}`, tiles);
+  await page.waitForFunction((n) => document.body.dataset.stepped === `raycast-tile:${n}:${n}`, tiles);
   await expect(page.locator("#step-final")).toContainText("equals the one-shot render");
+});
+
+test("step the ray caster pixel by pixel: the ray in the side view, the end is the render", async ({ page }) => {
+  await page.goto(url);
+  await rendered(page, 0);
+  await page.check('input[name="step-renderer"][value="raycast"]');
+  await page.selectOption("#step-unit", "pixel");
+  await page.waitForFunction(() => (document.body.dataset.stepped || "").startsWith("raycast-pixel:0:"));
+  const steps = Number((await page.evaluate(() => document.body.dataset.stepped)).split(":")[2]);
+  expect(steps).toBe(640 * 480);  // one ray a step
+  await expect(page.locator("#step-side")).toBeHidden();  // no ray yet
+  const goStep = async (n) => {
+    await page.evaluate((k) => {
+      const slider = document.getElementById("step-slider");
+      slider.value = String(k);
+      slider.dispatchEvent(new Event("change"));
+    }, n);
+    await page.waitForFunction((k) => document.body.dataset.stepped === k, `raycast-pixel:${n}:${steps}`);
+  };
+  await page.click("#step-next");
+  await page.waitForFunction((k) => document.body.dataset.stepped === k, `raycast-pixel:1:${steps}`);
+  // The order: the first 4x4 packet row by row, then the packet to its right.
+  for (const [n, pixel] of [[1, "0, 0"], [2, "1, 0"], [5, "0, 1"], [16, "3, 3"], [17, "4, 0"]]) {
+    if (n > 1) await goStep(n);
+    await expect(page.locator("#step-info")).toContainText(`last: pixel ${pixel},`);
+    await expect(page.locator("#step-side-view")).toHaveAttribute("data-pixel", pixel.replace(" ", ""));
+  }
+  await expect(page.locator("#step-side")).toBeVisible();
+  await expect(page.locator('#step-side-view line[data-kind="ray"]')).toHaveCount(1);
+  // In the middle of the image: tile 34 (x 256..319, y 192..255), its pixel 2048: (256, 224).
+  const middle = 34 * 64 * 64 + 2049;
+  await goStep(middle);
+  await expect(page.locator("#step-info")).toContainText("last: pixel 256, 224,");
+  await expect(page.locator("#step-final")).toHaveText("");
+  await page.locator("#steps").screenshot({ path: `${out}/viewer-steps-raycast-pixel.png` });
+  await page.click("#step-last");
+  await page.waitForFunction((n) => document.body.dataset.stepped === `raycast-pixel:${n}:${n}`, steps);
+  await expect(page.locator("#step-final")).toContainText("equals the one-shot render");
+  await page.uncheck("#step-outline");
+  const differ = await page.evaluate(() => {
+    const read = (selector) => {
+      const c = document.querySelector(selector);
+      return { w: c.width, h: c.height, data: c.getContext("2d").getImageData(0, 0, c.width, c.height).data };
+    };
+    const a = read('canvas[data-step-view="color"]'), b = read('canvas[data-view="raycast"]');
+    if (a.w !== b.w || a.h !== b.h) return -1;
+    let n = 0;
+    for (let i = 0; i < a.data.length; i += 4)
+      if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) ++n;
+    return n;
+  });
+  expect(differ).toBe(0);
 });
