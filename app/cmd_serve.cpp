@@ -372,10 +372,18 @@ json render_answer(const RenderRequest& r) {
   in.shading = to_string(job.base.shading);
   in.interp = to_string(job.options.raster.interp);
   in.mutation = job.mutation;
-  in.a = {"ray caster", "", &pair.raycast, pair.raycast_frame.get(), &pair.raycast_hits, ""};
-  in.b = {"rasterizer", "", &pair.raster, pair.raster_frame.get(), &pair.raster_hits, ""};
+  in.a = {"ray caster", "", &pair.raycast, pair.raycast_frame.get(), nullptr, ""};
+  in.b = {"rasterizer", "", &pair.raster, pair.raster_frame.get(), nullptr, ""};
   in.geometry = pair.raycast_frame.get();
-  const compare::CompareResult c = compare::run_compare(in);
+  // Without the visibility buffers compare skips the per-term re-shading (terms.h), which the
+  // page does not show. The buffers matter to the verdict only when a colour is over the
+  // bound (they tell shading ties apart): then compare runs again with them.
+  compare::CompareResult c = compare::run_compare(in);
+  if (c.color.stats.over_bound > 0) {
+    in.a.hits = &pair.raycast_hits;
+    in.b.hits = &pair.raster_hits;
+    c = compare::run_compare(in);
+  }
   const double compare_ms = ms_since(t1);
 
   const auto t2 = std::chrono::steady_clock::now();
