@@ -49,6 +49,7 @@
 #include "raycast/raycaster.h"
 #include "raycast/reference.h"
 #include "raycast/steps.h"
+#include "raycast/warped.h"
 
 namespace rayster::app {
 
@@ -462,6 +463,10 @@ json explain_answer(const RenderRequest& r) {
   const raycast::EmbreeScene embree(raycast_frame,
                                     raycast::render_scene_options(raycast_frame, true));
   const raycast::RayExplanation a = raycast::explain_pixel(embree, *r.pixel);
+  // The same pixel in warped space (`rayster raycast --warped`): the parallel ray in NDC.
+  const raycast::WarpedScene warped(raycast_frame,
+                                    raycast::render_scene_options(raycast_frame, true));
+  const raycast::RayExplanation w = raycast::explain_pixel(warped, *r.pixel, true);
   const Frame raster_frame(job.scene, job.options.raster);
   const raster::RasterExplanation b =
       raster::explain_pixel(raster_frame, job.options.raster_only, *r.pixel);
@@ -469,9 +474,11 @@ json explain_answer(const RenderRequest& r) {
   const std::string at = fmt::format(" --explain {},{} --json", r.pixel->x, r.pixel->y);
   return {{"pixel", {r.pixel->x, r.pixel->y}},
           {"raycast", raycast::to_json(a, raycast_frame)},
+          {"raycast_warped", raycast::to_json(w, raycast_frame)},
           {"raster", raster::to_json(b, raster_frame)},
           {"commands",
            {{"raycast", commands["raycast"].get<std::string>() + at},
+            {"raycast_warped", commands["raycast"].get<std::string>() + " --warped" + at},
             {"raster", commands["raster"].get<std::string>() + at}}},
           {"server_ms", ms_since(t0)}};
 }

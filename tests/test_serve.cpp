@@ -150,6 +150,12 @@ TEST_CASE("rayster serve answers the page, the scene list, a render and an expla
   REQUIRE(e.status == 200);
   CHECK(e.body["raycast"]["pixel"] == json::array({80, 60}));
   CHECK(e.body["raster"]["hit"]["object"] == e.body["raycast"]["render_hit"]["object"]);
+  // The same pixel in warped space, as `raycast --warped --explain` explains it.
+  CHECK(e.body["raycast_warped"]["warped"] == true);
+  CHECK(e.body["raycast_warped"]["pixel"] == json::array({80, 60}));
+  CHECK(e.body["raycast_warped"]["ray"]["direction"] == json::array({0.0, 0.0, 1.0}));
+  CHECK(e.body["commands"]["raycast_warped"].get<std::string>().find(
+            "--robust --warped --explain 80,60 --json") != std::string::npos);
   CHECK(server.stop() == 0);
 }
 

@@ -841,6 +841,33 @@ function raycastPanel(e, command) {
   box.append(el("pre", command));
 }
 
+// The same pixel in warped space (`rayster raycast --warped`, raycast/warped.h): the scene
+// moved into NDC, where the perspective has become parallel rays along +z.
+function warpedPanel(w, command) {
+  const box = el("details");
+  box.dataset.panel = "warped";
+  box.append(el("summary", "The same pixel in warped space (--warped): a parallel ray in NDC"));
+  const nearest = w.nearest === null || w.nearest === undefined ? null : w.crossings[w.nearest];
+  box.append(facts([
+    ["1. ray origin (NDC)", vec(w.ray.origin)],
+    ["direction", vec(w.ray.direction) + " (every pixel's: the eye is at infinity)"],
+    ["t range", `[${fmt(w.ray.tnear)}, ${fmt(w.ray.tfar)}] (near plane z = -1 to far plane z = 1)`],
+    ["objectID", nearest ? String(nearest.object) : "background", { "data-field": "warped-object" }],
+    ["primID", nearest ? String(nearest.prim) : "background", { "data-field": "warped-prim" }],
+    ["eye depth", nearest ? fmt(nearest.t) : "-", { "data-field": "warped-depth" }],
+    ["matches the warped render", String(w.matches_render)],
+  ]));
+  const t = table(["#", "eye depth t", "t_ndc = z_ndc + 1", "object", "prim", "point (NDC)", "facing", "culled", ""],
+    w.crossings.map((c, i) => ({
+      cells: [String(i + 1), fmt(c.t), fmt(c.t_ndc), `${c.object} ${c.object_name}`, String(c.prim), vec(c.point),
+              c.facing, c.culled ? "yes" : "", i === w.nearest ? "nearest" : ""],
+      className: i === w.nearest ? "nearest" : "",
+    })));
+  t.dataset.table = "warped-crossings";
+  box.append(t, el("pre", command));
+  return box;
+}
+
 function rasterPanel(e, command) {
   const box = $("panel-raster");
   box.replaceChildren(el("h3", "Rasterizer: per triangle, over its pixels"));
@@ -914,6 +941,7 @@ async function explain(x, y) {
     $("explain").hidden = false;
     $("explain-title").textContent = `Pixel ${x}, ${y}`;
     raycastPanel(e.raycast, e.commands.raycast);
+    if (e.raycast_warped) $("panel-raycast").append(warpedPanel(e.raycast_warped, e.commands.raycast_warped));
     rasterPanel(e.raster, e.commands.raster);
     const winner = e.raster.winner === null || e.raster.winner === undefined ? null : e.raster.triangles[e.raster.winner];
     state.outline = winner ? winner.vertices.filter((v) => v.window).map((v) => [v.window[0], v.window[1]]) : null;

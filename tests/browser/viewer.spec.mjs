@@ -89,8 +89,8 @@ test("load, pick a scene, click a pixel: both panels agree with --explain --json
   expect(await field("raycast", "color8")).toBe(`(${a.shading.color8.join(", ")})`);
   expect(await field("raster", "color8")).toBe(`(${b.shading.color8.join(", ")})`);
   // Every crossing of the ray is a row, the nearest marked.
-  await expect(page.locator("#panel-raycast tr.nearest")).toHaveCount(1);
-  await expect(page.locator("#panel-raycast table").first().locator("tr")).toHaveCount(a.crossings.length + 1);
+  await expect(page.locator('#panel-raycast table[data-table="crossings"] tr.nearest')).toHaveCount(1);
+  await expect(page.locator('#panel-raycast table[data-table="crossings"] tr')).toHaveCount(a.crossings.length + 1);
   // The panels' other fields: every object of the scene on the ray ("intersect ray with each
   // object"), the render's hit, the rasterizer's depth plane one pixel right.
   const objects = page.locator('#panel-raycast table[data-table="objects"] tr');
@@ -118,6 +118,15 @@ test("load, pick a scene, click a pixel: both panels agree with --explain --json
     await expect(cells.nth(7)).toHaveText(p.z_plane.right_direct.toPrecision(10));
     await expect(cells.nth(9)).toHaveText(p.z_plane.equal_as_float ? "equal" : "differ");
   }
+  // The same pixel in warped space: what `rayster raycast --robust --warped --explain` prints.
+  const w = cli(["raycast", sceneFile, "--robust", "--warped", "--explain", at, "--json"]);
+  expect(w.warped).toBe(true);
+  const wn = w.crossings[w.nearest];
+  expect(await field("raycast", "warped-object")).toBe(String(wn.object));
+  expect(await field("raycast", "warped-prim")).toBe(String(wn.prim));
+  expect(await field("raycast", "warped-depth")).toBe(short(wn.t));
+  await expect(page.locator('#panel-raycast table[data-table="warped-crossings"] tr')).toHaveCount(w.crossings.length + 1);
+  await page.locator('#panel-raycast details[data-panel="warped"] summary').click();  // open it for the screenshot
   // The side view: the clicked pixel's ray, its crossings on it, the nearest marked.
   await page.waitForFunction((p) => document.body.dataset.side === p, at);
   const side = page.locator("#side-view");
