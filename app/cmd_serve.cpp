@@ -12,6 +12,7 @@
 #include <tbb/task_group.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -21,6 +22,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "app/commands.h"
@@ -491,7 +493,8 @@ json explain_answer(const RenderRequest& r) {
 // triangle's section with the plane (a segment: where the scene's real geometry meets it);
 // the pixel's ray from near to far and, from the ray caster's own explanation
 // (raycast::explain_pixel), where it crosses each triangle, the nearest marked. At most
-// kSideMaxSegments segments are sent (in submission order; the answer says how many there are).
+// kSideMaxSegments sections are sent, and the crossed triangles' (the answer says how many
+// each object has and how many were sent).
 inline constexpr std::size_t kSideMaxSegments = 8000;
 
 json side_view(const Frame& frame, const raycast::EmbreeScene& embree, ivec2 pixel) {
@@ -510,45 +513,9 @@ json side_view(const Frame& frame, const raycast::EmbreeScene& embree, ivec2 pix
   // The plane: x_eye = s d, i.e. g(p) = x + s z = 0 in eye space (d = -z).
   const double s = ray_slope.x;
 
-  json segments = json::array();
-  std::size_t total = 0;
-  json objects = json::array();
-  for (std::size_t o = 0; o < frame.objects.size(); ++o) {
-    const ShadedObject& object = frame.objects[o];
-    std::vector<glm::dvec3> eye(object.vertex_count());
-    std::vector<double> g(object.vertex_count());
-    for (std::size_t v = 0; v < eye.size(); ++v) {
-      eye[v] = glm::dvec3(camera.world_to_eye(object.p_world[v]));
-      g[v] = eye[v].x + s * eye[v].z;
-    }
-    std::size_t cut = 0;
-    for (std::size_t t = 0; t < object.triangle_count(); ++t) {
-      const uvec3& idx = object.indices(t);
-      double points[2][2];
-      int n = 0;
-      for (int k = 0; k < 3 && n < 2; ++k) {
-        const unsigned a = idx[k], b = idx[(k + 1) % 3];
-        if ((g[a] > 0.0) == (g[b] > 0.0)) continue;
-        const glm::dvec3 p = eye[a] + (eye[b] - eye[a]) * (g[a] / (g[a] - g[b]));
-        points[n][0] = -p.z;
-        points[n][1] = p.y;
-        ++n;
-      }
-      if (n < 2) continue;
-      ++cut;
-      if (total++ >= kSideMaxSegments) continue;
-      segments.push_back({float(points[0][0]), float(points[0][1]), float(points[1][0]),
-                          float(points[1][1]), int(o), int(t),
-                          object.triangles[t].front_facing ? 1 : 0});
-    }
-    objects.push_back({{"object", int(o)},
-                       {"name", object.object->name},
-                       {"triangles", object.triangle_count()},
-                       {"cut", cut}});
-  }
-
   const raycast::RayExplanation e = raycast::explain_pixel(embree, pixel);
   json crossings = json::array();
+  std::set<std::pair<int, int>> crossed;  // (object, prim) of every crossing: always sent
   for (std::size_t i = 0; i < e.crossings.size(); ++i) {
     const raycast::Crossing& c = e.crossings[i];
     crossings.push_back({{"at", eye_of(e.ray.at(c.t))},
@@ -557,7 +524,68 @@ json side_view(const Frame& frame, const raycast::EmbreeScene& embree, ivec2 pix
                          {"prim", c.prim},
                          {"culled", c.culled},
                          {"nearest", e.nearest && *e.nearest == i}});
+    crossed.insert({c.object, c.prim});
   }
+
+  // Each triangle's section: where its edges change side of the plane. Over the cap, a share
+  // of each object's sections is sent, spread evenly, and those of the crossed triangles.
+  const auto for_each_section = [&](auto&& f) {
+    for (std::size_t o = 0; o < frame.objects.size(); ++o) {
+      const ShadedObject& object = frame.objects[o];
+      std::vector<glm::dvec3> eye(object.vertex_count());
+      std::vector<double> g(object.vertex_count());
+      for (std::size_t v = 0; v < eye.size(); ++v) {
+        eye[v] = glm::dvec3(camera.world_to_eye(object.p_world[v]));
+        g[v] = eye[v].x + s * eye[v].z;
+      }
+      for (std::size_t t = 0; t < object.triangle_count(); ++t) {
+        const uvec3& idx = object.indices(t);
+        std::array<glm::dvec2, 2> points{};
+        int n = 0;
+        for (int k = 0; k < 3 && n < 2; ++k) {
+          const unsigned a = idx[k], b = idx[(k + 1) % 3];
+          if ((g[a] > 0.0) == (g[b] > 0.0)) continue;
+          const glm::dvec3 p = eye[a] + (eye[b] - eye[a]) * (g[a] / (g[a] - g[b]));
+          points[std::size_t(n++)] = {-p.z, p.y};
+        }
+        if (n == 2) f(o, t, points);
+      }
+    }
+  };
+  std::vector<std::size_t> cut(frame.objects.size(), 0);
+  for_each_section([&](std::size_t o, std::size_t, const auto&) { ++cut[o]; });
+  std::size_t total = 0;
+  for (const std::size_t n : cut) total += n;
+  // The budget shared out: objects with few sections keep them all, the rest share what is
+  // left equally, each spread evenly over its own sections.
+  std::vector<std::size_t> keep(cut.size(), 0), order(cut.size());
+  for (std::size_t o = 0; o < order.size(); ++o) order[o] = o;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return cut[a] < cut[b]; });
+  std::size_t budget = kSideMaxSegments;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t o = order[i];
+    keep[o] = std::min(cut[o], budget / (order.size() - i));
+    budget -= keep[o];
+  }
+  json segments = json::array();
+  std::vector<std::size_t> seen(cut.size(), 0), sent(cut.size(), 0);
+  for_each_section([&](std::size_t o, std::size_t t, const std::array<glm::dvec2, 2>& p) {
+    const std::size_t i = seen[o]++;
+    const bool spread = (i + 1) * keep[o] / cut[o] > i * keep[o] / cut[o];
+    if (!spread && !crossed.count({int(o), int(t)})) return;
+    ++sent[o];
+    segments.push_back({float(p[0].x), float(p[0].y), float(p[1].x), float(p[1].y), int(o), int(t),
+                        frame.objects[o].triangles[t].front_facing ? 1 : 0});
+  });
+  json objects = json::array();
+  for (std::size_t o = 0; o < frame.objects.size(); ++o)
+    objects.push_back({{"object", int(o)},
+                       {"name", frame.objects[o].object->name},
+                       {"triangles", frame.objects[o].triangle_count()},
+                       {"cut", cut[o]},
+                       {"sent", sent[o]}});
+
   const CameraSettings& c = camera.settings();
   return {{"pixel", {pixel.x, pixel.y}},
           {"plane", fmt::format("the plane through the eye and pixel column {} (x_eye = {:.4g} "

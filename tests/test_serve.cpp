@@ -518,6 +518,30 @@ TEST_CASE("rayster serve draws the side view: sections, the ray, its crossings",
     }
     CHECK(nearest_distance < 1e-3);
   }
+  // A big mesh: at most kSideMaxSegments (8,000) sections are sent, shared out between the
+  // objects (the cube's few all of them), and the crossed triangles'.
+  json big = at;
+  big["set"] = {"/objects/1/shape/slices=1024", "/objects/1/shape/stacks=1024",
+                "/objects/2/shape/rings=512", "/objects/2/shape/sides=1024"};
+  const Answer many = post(port, "/api/side", big);
+  REQUIRE(many.status == 200);
+  const std::size_t total = many.body["segments_total"];
+  std::size_t cut = 0, sent = 0;
+  for (const json& o : many.body["objects"]) {
+    cut += o["cut"].get<std::size_t>();
+    sent += o["sent"].get<std::size_t>();
+  }
+  CHECK(cut == total);
+  CHECK(total > 8000);
+  CHECK(sent == many.body["segments"].size());
+  CHECK(sent <= 8000 + many.body["crossings"].size());
+  CHECK(sent > 7900);
+  CHECK(many.body["objects"][0]["sent"] == many.body["objects"][0]["cut"]);  // the cube
+  for (const json& c : many.body["crossings"]) {
+    bool drawn = false;
+    for (const json& g : many.body["segments"]) drawn |= g[4] == c["object"] && g[5] == c["prim"];
+    CHECK(drawn);
+  }
   // Bad requests: 4xx with one message, as /api/explain's.
   struct Case {
     json body;

@@ -677,7 +677,8 @@ function drawSide(svg, legendBox, caption, side) {
   }
   for (const o of side.objects)
     if (drawn.has(o.object))
-      legend.push([`object ${o.object} ${o.name}: ${o.cut} of its ${o.triangles} triangles cut by the plane`, drawn.get(o.object), "line"]);
+      legend.push([`object ${o.object} ${o.name}: ${o.cut} of its ${o.triangles} triangles cut by the plane` +
+                   (o.sent < o.cut ? ` (${o.sent} drawn)` : ""), drawn.get(o.object), "line"]);
 
   // The pixel's ray: from the eye to the near plane (not searched), then near to far.
   const r = side.ray;
@@ -721,7 +722,8 @@ function drawSide(svg, legendBox, caption, side) {
     legendBox.append(item);
   }
   const shown = side.segments.length < side.segments_total
-    ? ` Showing ${side.segments.length} of ${side.segments_total} sections (the first in submission order; the viewer sends at most ${side.segments_max}).`
+    ? ` Showing ${side.segments.length} of ${side.segments_total} sections: the viewer sends at most ${side.segments_max}, ` +
+      `shared out between the objects and spread evenly over each, and those of the triangles the ray crosses.`
     : "";
   caption.textContent = `In ${side.plane}: eye depth d across, eye y up, one scale (angles are true). ` +
     `${side.crossings.length} crossing${side.crossings.length === 1 ? "" : "s"} between near and far.` + shown;
