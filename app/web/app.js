@@ -501,7 +501,8 @@ function stepText(a) {
       (t ? `, in the tile x ${t[0]}..${t[2] - 1}, y ${t[1]}..${t[3] - 1})` : c ? ")" : "") +
       `: ${a.rays} rays cast so far, one per pixel, each intersected with every object. ` +
       `Tile by tile; in a tile by 4x4 blocks, row by row; in a block row by row. The 16 rays of a block ` +
-      `go to Embree as one packet; the page hands their answers out one by one.`);
+      `go to Embree as one packet; the page hands their answers out one by one.` +
+      (a.every === 1 && a.items > 64 * 64 ? ` (To watch every ray fill the image, set Size to 64x48.)` : ""));
   } else {
     const t = a.tiles[a.tiles.length - 1];
     info.append(`Tile${a.tiles.length > 1 ? "s" : ""} ${range} of ${a.items}` +
@@ -577,6 +578,7 @@ async function play() {
 
 function setupSteps() {
   buildStepViews();
+  $("step-unit").disabled = stepRenderer() !== "raycast";  // the rasterizer steps by triangles
   const slider = $("step-slider");
   const go = (n) => {
     stopPlaying();
@@ -597,6 +599,7 @@ function setupSteps() {
   for (const r of document.querySelectorAll('input[name="step-renderer"]'))
     r.addEventListener("change", () => {
       $("step-every").value = String(defaultEvery(stepRenderer()));
+      $("step-unit").disabled = stepRenderer() !== "raycast";
       buildStepViews();
       go(0);
     });
