@@ -7,9 +7,13 @@
 //   GET  /                 the page; /app.js, /style.css its module and style sheet
 //   GET  /api/scenes       the scenes served (by id), their editable values, the mutations
 //   POST /api/render       both renders, the classes and the difference maps (PNG, base64)
-//   POST /api/explain      both explanations of one pixel (as --explain X,Y --json prints)
+//   POST /api/explain      both explanations of one pixel (as --explain X,Y --json prints),
+//                          and the ray caster's in warped space (raycast --warped)
+//   POST /api/side         the side view: the camera, the frustum, each triangle's section
+//                          with the plane of the pixel's column, the pixel's ray, its crossings
 //   POST /api/step         one step of either algorithm (as raster/raycast --steps computes
-//                          it), and at the last step whether the image is the render's
+//                          it; the ray caster also pixel by pixel), and at the last step
+//                          whether the image is the render's
 //   POST /api/counters     what each renderer did (--path reference --counters --json)
 //   POST /api/gl           real OpenGL's image (as `rayster gl`), when the build has it
 //
