@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rayster {
 
@@ -26,6 +27,16 @@ namespace {
 // exponent of 0 gives a uniform cone). std::pow gives 1 for pow(0, 0) too; the test says so.
 float pow_0_0_is_1(float x, float e) {
   return e == 0.0f ? 1.0f : std::pow(x, e);
+}
+
+constexpr float kMaxFloat = std::numeric_limits<float>::max();
+
+// V: towards the viewer, from P. A local viewer sits at the eye (the seed's V <- normalize(-v_e));
+// at the eye itself (a Gouraud vertex there) there is no direction, and the view axis +z is
+// taken. Otherwise the viewer is at infinity on +z, OpenGL's default.
+vec3 viewer_direction(bool local_viewer, vec3 p_eye) {
+  if (!local_viewer) return vec3(0.0f, 0.0f, 1.0f);
+  return glm::length(p_eye) > 0.0f ? glm::normalize(-p_eye) : vec3(0.0f, 0.0f, 1.0f);
 }
 
 // lecture 10: one light's share, every factor kept apart
@@ -39,8 +50,11 @@ LightTerms one_light(const Material& m, const EyeLight& light, vec3 P, vec3 N, v
     // A positional light sits at xyz / w (GL_POSITION is homogeneous), r_j away from P.
     const vec3 to_light = vec3(light.position) / light.position.w - P;
     const float r = glm::length(to_light);
-    t.vp = to_light / r;
-    t.attenuation = 1.0f / (light.k0 + light.k1 * r + light.k2 * r * r);
+    // A light exactly at P has no direction from P: VP = 0, so it gives its ambient term only.
+    t.vp = r > 0.0f ? to_light / r : vec3(0.0f);
+    // At the light itself with no constant term the attenuation is 1/0: take the largest
+    // float instead of infinity, so that a zero factor beside it gives 0, never NaN.
+    t.attenuation = std::min(1.0f / (light.k0 + light.k1 * r + light.k2 * r * r), kMaxFloat);
     if (light.spot) {
       // c: the cosine of the angle off the spot's axis; outside the cone no light at all.
       const float c = glm::dot(-t.vp, light.spot_direction);
@@ -77,7 +91,7 @@ LightingTerms lighting_terms(const Material& m, const LightModel& model,
   terms.sum = terms.emission + terms.global_ambient;
   // V: towards the viewer: from the eye (local viewer, the seed's V <- normalize(-v_e)) or, as
   // OpenGL's default, from infinitely far on +z.
-  const vec3 V = model.local_viewer ? glm::normalize(-p_eye) : vec3(0.0f, 0.0f, 1.0f);
+  const vec3 V = viewer_direction(model.local_viewer, p_eye);
   const vec3& N = n_eye;  // unit: the shader programs normalize it
   for (const EyeLight& light : lights) {
     const LightTerms t = one_light(m, light, p_eye, N, V);
@@ -126,7 +140,7 @@ vec4 shade_opengl(const Material& m, const LightModel& model, std::span<const Ey
                   vec3 p_eye, vec3 n_eye) {
   // lighting_terms' sum, without keeping the terms.
   vec3 sum = vec3(m.emission) + vec3(m.ambient) * vec3(model.ambient);
-  const vec3 V = model.local_viewer ? glm::normalize(-p_eye) : vec3(0.0f, 0.0f, 1.0f);
+  const vec3 V = viewer_direction(model.local_viewer, p_eye);
   for (const EyeLight& light : lights) {
     const LightTerms t = one_light(m, light, p_eye, n_eye, V);
     sum += t.ambient + t.diffuse + t.specular;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "common/lighting.h"
 
@@ -91,8 +92,11 @@ inline float pow_0_0_is_1(float x, float e) {
 
 // V: towards the viewer. A local viewer looks from the eye (the seed's V <- normalize(-v_e));
 // otherwise the viewer is at infinity on +z, OpenGL's default.
+// At the eye itself (a Gouraud vertex there) there is no direction: the view axis +z is taken.
 inline vec3 viewer_direction(bool local_viewer, vec3 p_eye) {
-  return local_viewer ? glm::normalize(-p_eye) : vec3(0.0f, 0.0f, 1.0f);
+  const float d2 = glm::dot(p_eye, p_eye);
+  const vec3 towards_eye = -p_eye * (1.0f / std::sqrt(d2));
+  return local_viewer && d2 > 0.0f ? towards_eye : vec3(0.0f, 0.0f, 1.0f);
 }
 
 // The material's colours as the equation names them.
@@ -148,9 +152,12 @@ inline LightGeometry light_geometry(const EyeLight& light, LightKind kind, vec3 
   const vec3 to_light = vec3(light.position) / (directional ? 1.0f : light.position.w) - p_eye;
   const float r = glm::length(to_light);
   LightGeometry g;
-  g.vp = directional ? vec3(light.position) : to_light * (1.0f / r);
-  // 1 / (a_j + b_j r_j + c_j r_j^2)
-  const float falloff = 1.0f / (light.k0 + light.k1 * r + light.k2 * r * r);
+  // A light at the point itself (r under the smallest normal float) has no direction: VP = 0.
+  const float inv_r = r >= std::numeric_limits<float>::min() ? 1.0f / r : 0.0f;
+  g.vp = directional ? vec3(light.position) : to_light * inv_r;
+  // 1 / (a_j + b_j r_j + c_j r_j^2), the largest float where it is 1/0 (at the light, k0 = 0)
+  const float falloff = std::min(1.0f / (light.k0 + light.k1 * r + light.k2 * r * r),
+                                 std::numeric_limits<float>::max());
   g.att = directional ? 1.0f : falloff;
   // c = (-VP) . S_j, the cosine of the angle off the spot's axis.
   g.cos_spot = glm::dot(-g.vp, light.spot_direction);

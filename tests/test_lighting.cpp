@@ -516,3 +516,64 @@ TEST_CASE("the batch lighting agrees with the one-point reference to a stated bo
   CHECK(max_error <= 128.0f * 2.0f * 0x1p-23f);
   CHECK(max_error > 0.0f);  // they are different code (if not, this test is not needed)
 }
+
+// Degenerate but finite inputs (docs/conventions.md, "Degenerate lights"): a positional light
+// exactly at the lit point has no direction, and with no constant attenuation its 1/(k0 + k1 r
+// + k2 r^2) is 1/0; a local viewer at the lit point (a Gouraud vertex at the eye) has no
+// direction either. None of them may make NaN, in the reference or in the batch.
+TEST_CASE("a light at the point, infinite attenuation, a viewer at the point: no NaN",
+          "[lighting][hardening]") {
+  struct Case {
+    const char* what;
+    vec4 light_position;
+    float k0, k1;
+    vec3 point;
+    bool local_viewer;
+  };
+  const Case cases[] = {
+      {"light at the point", {0.0f, 0.0f, -2.0f, 1.0f}, 1.0f, 0.0f, {0.0f, 0.0f, -2.0f}, false},
+      {"light at the point, k0 = 0",
+       {0.0f, 0.0f, -2.0f, 1.0f},
+       0.0f,
+       1.0f,
+       {0.0f, 0.0f, -2.0f},
+       true},
+      {"light a denormal distance away, k0 = 0",
+       {1e-39f, 0.0f, 0.0f, 1.0f},
+       0.0f,
+       1.0f,
+       {0.0f, 0.0f, 0.0f},
+       false},
+      {"local viewer at the point", {0.0f, 1.0f, 0.0f, 1.0f}, 1.0f, 0.0f, {0.0f, 0.0f, 0.0f}, true},
+  };
+  for (const Case& c : cases) {
+    INFO(c.what);
+    Material m = seed_material();
+    m.shininess = 0.0f;  // pow(n.h, 0) = 1: a NaN half vector would show
+    LightModel model;
+    model.local_viewer = c.local_viewer;
+    Light l = eye_light(c.light_position);
+    l.constant_attenuation = c.k0;
+    l.linear_attenuation = c.k1;
+    l.ambient = {0.1f, 0.1f, 0.1f, 1.0f};
+    const std::vector<EyeLight> eye = to_eye(l);
+    const vec3 n(0.0f, 1.0f, 0.0f);
+    const LightingTerms t = lighting_terms(m, model, eye, c.point, n);
+    for (int i = 0; i < 3; ++i) {
+      CHECK(std::isfinite(t.lights[0].vp[i]));
+      CHECK(std::isfinite(t.lights[0].h[i]));
+      CHECK(!std::isnan(t.sum[i]));
+    }
+    CHECK(std::isfinite(t.lights[0].attenuation));
+    const vec4 want = shade_opengl(m, model, eye, c.point, n);
+    float r, g, b, a;
+    shade_opengl(m, model, eye, 1, {&c.point.x, &c.point.y, &c.point.z}, {&n.x, &n.y, &n.z},
+                 {&r, &g, &b, &a});
+    const vec4 got(r, g, b, a);
+    for (int i = 0; i < 4; ++i) {
+      CHECK(std::isfinite(want[i]));
+      CHECK(std::isfinite(got[i]));
+      CHECK(got[i] == Approx(want[i]).margin(1e-5));
+    }
+  }
+}
