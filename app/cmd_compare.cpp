@@ -74,6 +74,7 @@ struct CompareArgs {
   std::string against;  // --against IMAGE
   std::string as;       // --as raster|raycast
   int threads = 0;
+  std::string memory_budget;  // --memory-budget (app/options.h): set for the process as parsed
   std::string path = "fast";  // --path: which code renders both images
   float color_scale = 0.0f;
   bool list_mutations = false;
@@ -491,6 +492,7 @@ void add_compare_command(CLI::App& app) {
                   "(the loops as the lectures write them)")
       ->capture_default_str();
   add_threads_option(*cmd, args->threads);
+  add_memory_budget_option(*cmd, args->memory_budget);
   cmd->add_option(
       "--mutate", args->mutate,
       "Scene mode: a deliberate mistake from the mutation catalogue (--list-mutations)");

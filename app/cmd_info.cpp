@@ -201,6 +201,7 @@ void add_info_command(CLI::App& app) {
     bool json = false;
     std::string geometry;
     std::vector<std::string> set;
+    std::string memory_budget;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd =
@@ -216,6 +217,7 @@ void add_info_command(CLI::App& app) {
       cmd->add_option("--geometry", args->geometry,
                       "FILE.json: write every object's triangles and vertices in every space"));
   add_set_option(*cmd, args->set);
+  add_memory_budget_option(*cmd, args->memory_budget);
   cmd->callback([args] {
     if (args->json && args->vertex.empty()) throw InputError("", "--json", "--json needs --vertex");
     Scene scene = load_scene_with_overrides(args->scene_path, parse_overrides(args->set));

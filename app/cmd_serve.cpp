@@ -65,6 +65,7 @@ struct ServeArgs {
   int port = 8080;
   std::string host = "127.0.0.1";
   int threads = 0;
+  std::string memory_budget;  // --memory-budget (app/options.h): set for the process as parsed
   int jobs = 2;
   bool quiet = false;
 };
@@ -1066,6 +1067,7 @@ void add_serve_command(CLI::App& app) {
   cmd->add_option("--jobs", args->jobs, "Requests rendered at once; more get 503 with Retry-After")
       ->capture_default_str();
   add_threads_option(*cmd, args->threads);
+  add_memory_budget_option(*cmd, args->memory_budget);
   cmd->add_flag("-q,--quiet", args->quiet, "Print only the address");
   cmd->callback([args] { run_serve(*args); });
 }

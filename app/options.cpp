@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/memory_budget.h"
 
 namespace rayster::app {
 
@@ -52,6 +53,19 @@ CLI::Option* add_threads_option(CLI::App& cmd, int& threads) {
                       "are capped at the cores)",
                       kMaxThreads))
       ->type_name("INT");
+}
+
+CLI::Option* add_memory_budget_option(CLI::App& cmd, std::string& text) {
+  return cmd
+      .add_option_function<std::string>(
+          "--memory-budget",
+          [&text](const std::string& value) {
+            set_memory_budget(parse_byte_size(value, "--memory-budget"));
+            text = value;
+          },
+          "The most memory the command's buffers and meshes may take, e.g. 2G or 512M "
+          "(default: half of the machine's memory); more is refused before it is allocated")
+      ->type_name("SIZE");
 }
 
 CLI::Option* no_empty_path(CLI::Option* option) {

@@ -2,6 +2,8 @@
 //
 // Paths: an empty one is refused, not taken for "not given" (no_empty_path).
 //
+// --memory-budget SIZE: the process's memory budget, set as it is parsed.
+//
 // --threads N (raycast, raster, gl, compare, serve, bench compare): refused outside
 // [0, kMaxThreads] with one line; a count above the machine's cores is capped at the cores
 // silently (docs/hardening.md, "Options"). The option applies the limit to the whole process
@@ -10,6 +12,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace rayster::app {
 
@@ -23,6 +26,12 @@ CLI::Option* add_threads_option(CLI::App& cmd, int& threads);
 // The one place the process's thread limit is set: 0 lifts it (one thread per core), N > 0
 // allows min(N, cores) threads. Returns the count in effect (the cores for 0).
 int apply_thread_limit(int threads);
+
+// Adds --memory-budget SIZE (every command that loads a scene): parsed as soon as it is given
+// and set as the process's budget (common/memory_budget.h), so that the scene's OBJ meshes are
+// checked against it while they load and the render's buffers after. `text` keeps what was
+// given ("" = the default, half of the machine's memory).
+CLI::Option* add_memory_budget_option(CLI::App& cmd, std::string& text);
 
 // An option or positional naming a file refuses an empty path (one line, exit 2), instead of
 // taking "" for "not given" (e.g. the built-in scene). Returns `option`.

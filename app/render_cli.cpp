@@ -39,9 +39,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& args) {
       ->capture_default_str();
   cmd.add_option("--size", args.size, "Image size WxH, overriding the scene's (e.g. 320x240)");
   add_threads_option(cmd, args.threads);
-  cmd.add_option("--memory-budget", args.memory_budget,
-                 "The most memory a render's buffers may take, e.g. 2G or 512M (default: half "
-                 "of the machine's memory); a larger render is refused before it starts");
+  add_memory_budget_option(cmd, args.memory_budget);
   cmd.add_option("--cull", args.cull, "Back-face culling: none (OpenGL's default) or back")
       ->check(CLI::IsMember({"none", "back"}))
       ->capture_default_str();
@@ -190,8 +188,7 @@ Scene prepare(RenderArgs& args) {
     scene.image.width = size->x;
     scene.image.height = size->y;
   }
-  args.budget = args.memory_budget.empty() ? default_memory_budget()
-                                           : parse_byte_size(args.memory_budget, "--memory-budget");
+  args.budget = memory_budget();  // --memory-budget's, set as it was parsed (app/options.h)
   const std::uint64_t pixels = std::uint64_t(scene.image.width) * std::uint64_t(scene.image.height);
   check_memory_budget(pixels * render_bytes_per_pixel(args.needs_aovs()), args.budget,
                       fmt::format("a {}x{} render{}", scene.image.width, scene.image.height,

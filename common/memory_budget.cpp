@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cctype>
 #include <cmath>
 
@@ -18,6 +19,19 @@ std::uint64_t physical_memory_bytes() {
 
 std::uint64_t default_memory_budget() {
   return std::uint64_t(double(physical_memory_bytes()) * kDefaultMemoryShare);
+}
+
+namespace {
+std::atomic<std::uint64_t> process_budget{0};  // 0: not set, the default
+}  // namespace
+
+void set_memory_budget(std::uint64_t bytes) {
+  process_budget = bytes;
+}
+
+std::uint64_t memory_budget() {
+  const std::uint64_t set = process_budget;
+  return set != 0 ? set : default_memory_budget();
 }
 
 std::string byte_size_text(std::uint64_t bytes) {

@@ -24,6 +24,12 @@ std::string byte_size_text(std::uint64_t bytes);  // "512.0 MiB", "5.1 GiB"
 // "B" after them); InputError naming `option` otherwise, or for 0.
 std::uint64_t parse_byte_size(const std::string& text, std::string_view option);
 
+// The budget of this process: the default until set_memory_budget (called where a command
+// parses --memory-budget, before it loads the scene). What a loader checks that is not handed
+// the budget, such as the OBJ loader inside the scene loader.
+void set_memory_budget(std::uint64_t bytes);
+std::uint64_t memory_budget();
+
 // Throws InputError("", option, ...) when `needed` exceeds `budget`: the message gives what
 // needs it (`what`, e.g. "a 8192x8192 render with AOVs"), the size it needed and the budget.
 void check_memory_budget(std::uint64_t needed, std::uint64_t budget, std::string_view what,

@@ -44,6 +44,7 @@
 
 #include "common/error.h"
 #include "common/input_file.h"
+#include "common/memory_budget.h"
 #include "common/polygon.h"
 
 namespace rayster {
@@ -522,9 +523,30 @@ struct Parsed {
   MtlLibrary library{fs::path()};
 };
 
+// What loading holds at its peak, per face and per corner of the file's faces and per byte of
+// the file (docs/hardening.md, "OBJ meshes", measured): tinyobjloader's face records and
+// indices, the face list, the triangles and the mesh. Checked against the memory budget
+// before tinyobjloader parses anything, so that a file of many short faces is refused, not
+// loaded until the machine swaps.
+constexpr std::uint64_t kLoadBytesPerFace = 40, kLoadBytesPerCorner = 56, kLoadBytesPerByte = 2;
+
+void check_load_memory(const std::string& path, std::size_t file_bytes, const ObjScan& scan) {
+  std::uint64_t corners = 0;
+  for (const std::uint32_t n : scan.face_sizes) corners += n;
+  const std::uint64_t faces = scan.face_sizes.size();
+  const std::uint64_t needed =
+      kLoadBytesPerByte * file_bytes + kLoadBytesPerFace * faces + kLoadBytesPerCorner * corners;
+  const std::uint64_t budget = memory_budget();
+  if (needed <= budget) return;
+  throw InputError(path, "",
+                   fmt::format("its {} faces ({} corners) need about {} to load, over the memory "
+                               "budget of {}; use --memory-budget SIZE or a smaller mesh",
+                               faces, corners, byte_size_text(needed), byte_size_text(budget)));
+}
+
 // Reads, checks and parses the file; every face checked, in file order.
 void parse(const std::string& path, Parsed& out) {
-  const std::string text = read_text(path, "OBJ");
+  std::string text = read_text(path, "OBJ");
   out.scan = scan(text, path);
   const ObjScan& checked = out.scan;
   if (!checked.has_content) throw InputError(path, "", "the file is empty");
@@ -547,9 +569,11 @@ void parse(const std::string& path, Parsed& out) {
                                                 list));
   }
 
+  check_load_memory(path, text.size(), checked);
+
   // Triangulation is ours (polygon.h), so that tinyobjloader's faces are the file's faces.
   out.library = MtlLibrary(fs::path(path).parent_path());
-  std::istringstream in(text);
+  std::istringstream in(std::move(text));  // the stream takes the text: one copy, not two
   std::string warnings, error;
   const bool ok = tinyobj::LoadObj(&out.attrib, &out.shapes, &out.materials, &warnings, &error, &in,
                                    &out.library, /*triangulate=*/false,

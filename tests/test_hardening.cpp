@@ -277,3 +277,30 @@ TEST_CASE("a render over the memory budget is refused before it allocates", "[ha
   CHECK(run.exit_code == 0);
   CHECK(fs::is_regular_file(dir.path / "out.png"));
 }
+
+TEST_CASE("an OBJ whose faces would not fit the memory budget is refused before it is parsed",
+          "[hardening][cli][obj]") {
+  using rayster::testing::check_refused;
+  // 20,000 faces of 8 bytes each: a 160 kB file that would take megabytes to load
+  // (common/obj_loader.cpp, check_load_memory; docs/hardening.md, "OBJ meshes").
+  TempDir input("obj-budget");
+  {
+    std::ofstream obj(input / "repeated.obj");
+    obj << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (int i = 0; i < 20000; ++i) obj << "f 1 2 3\n";
+    std::ofstream scene(input / "scene.json");
+    scene << R"({"camera": {"eye": [0.3, 0.3, 2], "center": [0.3, 0.3, 0], "up": [0, 1, 0]},
+                 "objects": [{"mesh": "repeated.obj"}]})";
+  }
+  check_refused("raster \"" + input / "scene.json" + "\" -o out.png --memory-budget 2M",
+                "repeated.obj: its 20000 faces (60000 corners) need about");
+  check_refused("info \"" + input / "scene.json" + "\" --memory-budget 2M",
+                "over the memory budget");
+  // Within a budget that holds it, the same scene renders.
+  TempDir dir("obj-budget-ok");
+  const auto run = rayster::testing::run_rayster(
+      dir, "raster \"" + input / "scene.json" + "\" --size 32x24 -o out.png --memory-budget 64M");
+  INFO(run.err);
+  CHECK(run.exit_code == 0);
+  CHECK(fs::is_regular_file(dir.path / "out.png"));
+}
