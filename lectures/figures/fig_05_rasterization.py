@@ -3,6 +3,9 @@ triangle, from `rayster raster --steps DIR --every 1` (colour and depth buffer a
 triangle), six frames assembled into a strip."""
 from __future__ import annotations
 
+import matplotlib as mpl
+import numpy as np
+
 import figlib
 from figlib import plt
 
@@ -39,5 +42,16 @@ def main(ctx):
     axes[1, 0].set_ylabel("just drawn (yellow), its\nfragments: green pass, red fail", fontsize=8)
     axes[2, 0].set_ylabel("z-buffer, eye depth\n(bright = near)", fontsize=9)
     fig.suptitle("rayster raster scenes/warp_row.json --steps out/steps --every 1", fontsize=11)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 0.93, 1))
+    # The depth frames' colour scale (raster/steps.cpp): viridis over the eye depths visible in
+    # the final image, bright at the nearest; dark grey where nothing was drawn.
+    z = figlib.render_aov(ctx, SCENE, "final_aov", renderer="raster")["Z"]
+    visible = z[np.isfinite(z)]
+    near, far = float(visible.min()), float(visible.max())
+    bar_axes = fig.add_axes((0.94, 0.06, 0.012, 0.26))
+    bar = fig.colorbar(mpl.cm.ScalarMappable(norm=mpl.colors.Normalize(near, far),
+                                             cmap="viridis_r"), cax=bar_axes)
+    bar.set_label("eye depth", fontsize=8)
+    bar.ax.tick_params(labelsize=7)
+    bar.ax.invert_yaxis()  # near at the top, as "bright = near" reads
     ctx.save(fig, "05/zbuffer_strip.png")
