@@ -20,12 +20,8 @@ target_link_libraries(rayster_common
 # The shading math never reads errno or traps on floating-point exceptions; telling the compiler
 # lets it inline and vectorize sqrt and friends (same results, measured in docs/performance.md).
 target_compile_options(rayster_common PRIVATE -fno-math-errno -fno-trapping-math)
-# The fragment stage blends varyings inside shade_tile's AVX-512 and AVX2 versions, where GCC
-# would fuse w0 a + w1 b + w2 c into FMAs and round differently from the one-fragment path
-# (fragment_inputs, which --explain and the tests read). Unfused, every blended varying and the
-# N AOV are bit-identical in both paths (tests/test_render_buffers.cpp checks it).
-# Its blend of a block of fragments on one triangle runs across 16 fragments: in the AVX-512
-# version of shade_tile 512-bit vectors, which GCC would otherwise avoid when tuning for a
-# generic CPU (tests/check_vectorized.cmake checks the vector code is there).
+# Unfused, so that every blended varying and the N AOV are bit-identical in the batch and in
+# the one-fragment path (tests/test_render_buffers.cpp); 512-bit vectors in the AVX-512 version
+# for the 16-fragment blends. Why each flag: docs/performance.md, "fragment_stage_batch.cpp".
 set_source_files_properties(fragment_stage.cpp fragment_stage_batch.cpp PROPERTIES COMPILE_OPTIONS
                             "-ffp-contract=off;-mprefer-vector-width=512")

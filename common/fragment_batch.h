@@ -1,7 +1,7 @@
 // fragment_batch.h: a run of fragments of one object in structure-of-arrays form, the shape in
 // which the fragment stage runs a shader program over many pixels at once. One array per
-// component, so that "for each fragment: N <- normalize(n_e^p)" is a loop the compiler turns
-// into SIMD instructions (AVX2 or AVX-512 where the machine has them).
+// component, so that "for each fragment: N <- normalize(n_e^p)" is a loop over arrays, run
+// several fragments at once (docs/performance.md).
 //
 // The single-fragment form (shader_program.h's FragmentIn/FragmentOut) is what --explain and
 // the tests read; the batch is the same program's inputs and outputs, many at a time.

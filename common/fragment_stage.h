@@ -23,7 +23,7 @@ Framebuffer shade_pixels(const Frame& frame, const HitBuffer& hits, bool aovs = 
 
 // Shades the pixels of `tile` from their hits and writes every AOV `fb` holds (all, or the
 // colour only), background pixels included (their clear values). The render path: fragments are
-// shaded in batches of one object (fragment_batch.h), which the compiler vectorizes; shade_hit is
+// shaded in batches of one object (fragment_batch.h, fragment_stage_batch.cpp); shade_hit is
 // the same program on one.
 void shade_tile(const Frame& frame, const HitBuffer& hits, const Tile& tile, Framebuffer& fb);
 // The whole image, tiles in parallel. Returns a framebuffer cleared to the scene's background.

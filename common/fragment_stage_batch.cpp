@@ -1,7 +1,8 @@
+// Must equal common/fragment_stage.cpp (tests/test_fragment_batch.cpp); speed: docs/performance.md
+//
 // fragment_stage_batch.cpp: shade_tile, the render's fragment stage: fragments of one object
-// shaded in batches. It must equal fragment_stage.cpp's shade_hit (the reference) pixel by
-// pixel: tests/test_fragment_batch.cpp and tests/test_render_buffers.cpp; why it is fast:
-// docs/performance.md, "Ray caster" item 1 and "Fragment stage".
+// shaded in batches, each pixel as shade_hit shades it (the blended varyings and the N AOV bit
+// for bit, tests/test_render_buffers.cpp; the colour within the lighting's rounding).
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
@@ -15,9 +16,8 @@ namespace rayster {
 
 namespace {
 
-// Whether the 16 values from p on all equal `id`: a vector compare, written with GCC's generic
-// vectors (a plain loop's reduction is left as 16 scalar compares when inlined into
-// shade_tile), which each version of shade_tile compiles its own way.
+// Whether the 16 values from p on all equal `id`, as one vector compare (written with vector
+// types: docs/performance.md says why).
 [[gnu::always_inline]] inline bool all_equal_16(const std::int32_t* p, std::int32_t id) {
   using v16si = std::int32_t __attribute__((vector_size(64)));
   v16si v;
@@ -31,13 +31,12 @@ namespace {
 }
 
 // The batch form of the same steps: fragments of one object are collected (fragment_inputs'
-// interpolation, keeping the varyings the program reads; blocks of kBlock neighbouring
+// interpolation, keeping the varyings the program reads; blocks of kFragmentBlock neighbouring
 // fragments at a time), shaded together, then written out.
-// The per-fragment members are always inlined into shade_tile, so that each of its versions
-// (AVX-512, AVX2, SSE2) compiles them for its own instruction set.
+// The members are always inlined: each instruction-set version of shade_tile needs its own.
 class BatchShader {
  public:
-  static constexpr int kBlock = 16;  // fragments blended together (one AVX-512 register)
+  static constexpr int kFragmentBlock = 16;  // neighbouring fragments blended together
   static constexpr std::int32_t kVaryingFloats = sizeof(Varyings) / sizeof(float);
   // Varyings is two halves of 8 floats, p_eye n_eye uv and color color_back, each blended
   // whole (add_each), and each float k of it has its array in the batch (rows_[k]).
@@ -81,7 +80,7 @@ class BatchShader {
     run_fragment_shader(frame_.options.shading, batch_, batch_.object->uniforms);
     // The fragments were added in scan order, so their pixels increase; when they are a run
     // of consecutive pixels (a row or tile covered by one object) the AOVs are written with
-    // plain contiguous stores, which the compiler vectorizes.
+    // plain contiguous stores.
     const std::uint32_t first = batch_.pixel[0];
     if (batch_.pixel[n - 1] - first == std::uint32_t(n - 1)) {
       write_run(n, first);
@@ -109,7 +108,7 @@ class BatchShader {
   // The shader's outputs, fragment i to pixel first + i. (The other AOVs are the hits':
   // framebuffer_tile.h.)
   [[gnu::always_inline]] void write_run(int n, std::uint32_t first) {
-    // (restrict: the tile's arrays and the batch's never overlap, so the loops vectorize.)
+    // (__restrict: the tile's arrays and the batch's never overlap.)
     vec4* __restrict color = color_ + first;
     vec3* __restrict normal = normal_ + first;
     const FragmentBatch& b = batch_;
@@ -131,7 +130,7 @@ class BatchShader {
     }
   }
 
-  // fragment_inputs for m fragments, hits [h, h + m) to the batch's next m places, kBlock
+  // fragment_inputs for m fragments, hits [h, h + m) to the batch's next m places, kFragmentBlock
   // fragments at a time. A block of fragments on one triangle (a row of a big triangle) reads
   // the triangle's three vertices once and blends across the fragments. Any other block, where
   // neighbours may or may not share a triangle, blends each fragment's own three vertices
@@ -139,13 +138,13 @@ class BatchShader {
   [[gnu::always_inline]] void collect(const HitBuffer& hits, std::size_t h, int m,
                                       std::uint32_t pixel) {
     FragmentBatch& b = batch_;
-    for (int j = 0; j < m; j += kBlock) {
-      const int n = std::min(kBlock, m - j), i = b.count + j;
+    for (int j = 0; j < m; j += kFragmentBlock) {
+      const int n = std::min(kFragmentBlock, m - j), i = b.count + j;
       const std::int32_t* prim = hits.prim.data() + h + std::size_t(j);
       const float* w1 = hits.b1.data() + h + std::size_t(j);
       const float* w2 = hits.b2.data() + h + std::size_t(j);
       copy_hits(prim, n, pixel + std::uint32_t(j), b.pixel + i, b.prim + i);
-      if (n == kBlock && one_triangle(prim)) {
+      if (n == kFragmentBlock && one_triangle(prim)) {
         add_block_on(prim[0], i, w1, w2);
       } else {
         add_each(prim, i, n, w1, w2);
@@ -154,12 +153,12 @@ class BatchShader {
     b.count += m;
   }
 
-  // A block of kBlock fragments from i on, all on triangle `prim`.
+  // A block of kFragmentBlock fragments from i on, all on triangle `prim`.
   [[gnu::always_inline]] void add_block_on(std::int32_t prim, int i, const float* w1,
                                            const float* w2) {
     FragmentBatch& b = batch_;
     const std::int32_t front = !read_.facing || facing_[std::size_t(prim)].front_facing ? 1 : 0;
-    std::fill_n(b.front + i, kBlock, front);
+    std::fill_n(b.front + i, kFragmentBlock, front);
     const std::int32_t* t = triangle_vertices_ + 3 * prim;
     const float* v0 = varying_floats_ + kVaryingFloats * std::ptrdiff_t(t[0]);  // their varyings
     const float* v1 = varying_floats_ + kVaryingFloats * std::ptrdiff_t(t[1]);
@@ -171,8 +170,8 @@ class BatchShader {
     });
   }
 
-  // n fragments (at most kBlock) from i on, each on its own triangle. For each half of Varyings
-  // that the program reads: each fragment's three vertices' 8 floats are loaded whole and
+  // n fragments (at most kFragmentBlock) from i on, each on its own triangle. For each half of
+  // Varyings that the program reads: each fragment's three vertices' 8 floats are loaded whole and
   // blended (blend_each, 8 lanes at once), then turned into the batch's arrays, 8 fragments at
   // a time (transpose_8x8). One load per vertex, where a loop across fragments would load
   // every float of every vertex on its own (a gather).
@@ -186,7 +185,7 @@ class BatchShader {
       if (!reads_half_[half]) continue;
       blend_each(triangle_vertices_, varying_floats_ + kHalf * half, prim, w1, w2, n, blended_);
       float* const* rows = rows_ + kHalf * half;
-      if (n == kBlock) {
+      if (n == kFragmentBlock) {
         transpose_8x8(blended_, rows, i);
         transpose_8x8(blended_ + kHalf * 8, rows, i + 8);
       } else {  // the last fragments of a span: the transposes would write past the batch
@@ -209,7 +208,7 @@ class BatchShader {
   }
 
   // Where n fragments go and which triangles they are on: pixels from `pixel` on, and the
-  // hits' primIDs. (The pointers are parameters so that __restrict holds.)
+  // hits' primIDs. (Parameters, so that __restrict holds.)
   [[gnu::always_inline]] static void copy_hits(const std::int32_t* __restrict prim, int n,
                                                std::uint32_t pixel,
                                                std::uint32_t* __restrict out_pixel,
@@ -220,22 +219,23 @@ class BatchShader {
     }
   }
 
-  // Whether the kBlock hits from prim on are all on one triangle (a few vector instructions).
+  // Whether the kFragmentBlock hits from prim on are all on one triangle (a few vector
+  // instructions).
   [[gnu::always_inline]] static bool one_triangle(const std::int32_t* __restrict prim) {
-    static_assert(kBlock == 16, "all_equal_16");
+    static_assert(kFragmentBlock == 16, "all_equal_16");
     return all_equal_16(prim, prim[0]);
   }
 
-  // out[k][i + j] <- (1 - w1[j] - w2[j]) a[k] + w1[j] b[k] + w2[j] c[k] for the kBlock
+  // out[k][i + j] <- (1 - w1[j] - w2[j]) a[k] + w1[j] b[k] + w2[j] c[k] for the kFragmentBlock
   // fragments j of a block: a varying of N components, a, b and c its values at the triangle's
-  // three vertices. (The pointers are parameters so that __restrict holds.)
+  // three vertices. (Parameters, so that __restrict holds.)
   template <int N>
   [[gnu::always_inline]] static void blend_one(const float* __restrict a, const float* __restrict b,
                                                const float* __restrict c,
                                                const float* __restrict w1,
                                                const float* __restrict w2,
                                                float (&out)[N][kBatchSize], int i) {
-    for (int j = 0; j < kBlock; ++j) {
+    for (int j = 0; j < kFragmentBlock; ++j) {
       const float u = w1[j], w = w2[j];
       for (int k = 0; k < N; ++k) out[k][i + j] = (1.0f - u - w) * a[k] + u * b[k] + w * c[k];
     }
@@ -275,9 +275,10 @@ class BatchShader {
   // flat array of floats (Varyings is 16 floats, no padding).
   const std::int32_t* triangle_vertices_ = nullptr;
   const float* varying_floats_ = nullptr;
-  bool reads_half_[2] = {false, false};        // the program reads a varying of this half
-  float* rows_[kVaryingFloats];                // the batch's array of each float of Varyings
-  alignas(64) float blended_[kBlock * kHalf];  // a block's blended half, fragment by fragment
+  bool reads_half_[2] = {false, false};  // the program reads a varying of this half
+  float* rows_[kVaryingFloats];          // the batch's array of each float of Varyings
+  alignas(
+      64) float blended_[kFragmentBlock * kHalf];  // a block's blended half, fragment by fragment
   const TriangleOut* facing_ = nullptr;
   VaryingsRead read_;
 };
@@ -309,8 +310,7 @@ void write_background(FramebufferTile& out, std::size_t begin, std::size_t end, 
 
 }  // namespace
 
-// (Built, like the lighting, for AVX-512, AVX2 and baseline SSE2: the blending and writing
-// loops inlined here vectorize with the machine's widest registers.)
+// Built for AVX-512, AVX2 and baseline SSE2; the loader picks the machine's best.
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void shade_tile(
     const Frame& frame, const HitBuffer& hits, const Tile& tile, Framebuffer& fb) {
   const vec4 background(frame.scene->image.background, 0.0f);

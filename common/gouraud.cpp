@@ -75,7 +75,7 @@ VaryingsRead varyings_read(const Uniforms& u, bool normal_aov) {
 }
 
 // The same vertex shader over a run of vertices: transform each, then light them all at once
-// (lighting_batch.h: the same equation, vectorized), front side and, with two_side, back side.
+// (lighting_batch.h: the same equation over a batch), front side and, with two_side, back side.
 void vertex_shader(std::span<const VertexIn> in, std::span<VertexOut> out, const Uniforms& u) {
   const int n = int(in.size());
   alignas(64) float p[3][kVertexRun], N[3][kVertexRun], c[4][kVertexRun];

@@ -1,12 +1,12 @@
-// lighting_batch.cpp: shade_opengl over a batch (lighting_batch.h). The equation's lines are
-// lighting_equation.h's, the very ones lighting.cpp runs for one point; only the loop order
-// differs: here "for each light: for each point", so that the inner loop is straight-line code
-// over arrays, which GCC vectorizes. A light's share is three such steps (lighting_equation.h's:
-// geometry, powers, sum), and the viewer's direction is worked out once for all lights. The
-// powers are loops of their own: for a whole exponent one loop per squaring step, for any other
-// one loop calling libmvec's vector exp2f and log2f. shade_opengl is
-// compiled for three instruction sets (AVX-512, AVX2, baseline SSE2) and the loader picks the
-// best the machine has, so one binary runs everywhere at its best.
+// Must equal common/lighting.cpp to rounding (tests/test_lighting.cpp); speed: docs/performance.md
+//
+// lighting_batch.cpp: shade_opengl over a batch (lighting_batch.h), the equation's lines from
+// lighting_equation.h, looped "for each light: for each point", so that the inner loop is
+// straight-line code over arrays. A light's share is three such steps (geometry, powers, sum),
+// and the viewer's direction is worked out once for all lights. The powers are loops of their
+// own: for a whole exponent one loop per squaring step, for any other one loop calling
+// libmvec's vector exp2f and log2f. shade_opengl is built for AVX-512, AVX2 and baseline SSE2;
+// the loader picks the machine's best.
 #include "common/lighting_batch.h"
 
 #include <algorithm>
@@ -17,8 +17,8 @@ namespace rayster {
 
 namespace {
 
-// The arrays never overlap (__restrict says so), which lets the compiler vectorize; the helpers
-// are inlined into shade_opengl, so that each of its three versions vectorizes them its way.
+// The arrays never overlap (__restrict says so); the helpers are inlined into each version of
+// shade_opengl.
 
 // sum[i] <- e_m + a_m A_global
 [[gnu::always_inline]] inline void start_sum(vec3 base, int count, float* __restrict r,

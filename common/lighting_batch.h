@@ -22,8 +22,8 @@ struct Vec4Out {
 };
 
 // color[i] <- shade_opengl(m, model, lights, p_eye[i], n_eye[i]) for i in [0, count): the same
-// equation (lighting_equation.h), light by light over the whole batch so that the loops
-// vectorize. n_eye must be unit (or zero), as for shade_opengl.
+// equation (lighting_equation.h), light by light over the whole batch (docs/performance.md).
+// n_eye must be unit (or zero), as for shade_opengl.
 void shade_opengl(const Material& m, const LightModel& model, std::span<const EyeLight> lights,
                   int count, Vec3Arrays p_eye, Vec3Arrays n_eye, Vec4Out color);
 

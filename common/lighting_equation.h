@@ -1,9 +1,9 @@
+// Must equal common/lighting.cpp to rounding (tests/test_lighting.cpp); speed: docs/performance.md
+//
 // lighting_equation.h: one light's share of docs/conventions.md's lighting equation, shaped for
 // lighting_batch.cpp (a batch of points in structure-of-arrays form, one light at a time): the
 // share split into three branch-free steps, powers by repeated squaring or through exp2 and
-// log2 with floors, colour products grouped once per light. The reference it must equal to
-// rounding is lighting.cpp (tests/test_lighting.cpp measures the difference); why it is shaped
-// so: docs/performance.md, "Fragment stage".
+// log2 with floors, colour products grouped once per light.
 #pragma once
 
 #include <cmath>
@@ -11,8 +11,8 @@
 
 #include "common/lighting.h"
 
-// glibc declares its vector exp2f and log2f (libmvec) only under -ffast-math; declaring them
-// here lets GCC call them from vectorized loops without changing any other floating-point rule.
+// libmvec's vector exp2f and log2f, for the batch's loops (glibc declares them only under
+// -ffast-math; docs/performance.md).
 extern "C" float exp2f(float) noexcept __attribute__((__simd__("notinbranch")));
 extern "C" float log2f(float) noexcept __attribute__((__simd__("notinbranch")));
 
@@ -28,9 +28,7 @@ namespace rayster::lighting {
 //   - any other: 2^(e log2 x) (pow_exp2), the identity a pow function uses inside.
 // Both are within a few parts in 10^6 of powf (each product or call rounds once), and both
 // give 0 for powers under 2^-126 (the smallest normal float, 1e-38): x at or under
-// floor = 2^(-126 / e) gives 0. That keeps every product and every vector call's input in the
-// fast range (a product with a denormal result, or libmvec's slow path for log2 0 and denormal
-// results, costs as much as the whole loop).
+// floor = 2^(-126 / e) gives 0, so that no product or vector call meets a denormal or a 0.
 
 // The whole exponents worked out by squaring (GL's range for both exponents is [0, 128]).
 inline constexpr int kMaxWholeExponent = 128;
@@ -71,13 +69,8 @@ inline float pow_whole(float x, int n) {
   return r;
 }
 
-// x^e as 2^(e log2 x), spelled out so that it stays branch-free and vectorizes into libmvec's
-// exp2f and log2f. Measured on a batch with some x = 0: about 7 times as fast as libmvec's
-// powf, and within 2e-8 of it on [0, 1] with e = 40.
-// (`keep` multiplies rather than selects: with a select GCC moves the two calls under the
-// condition, and a loop with a call under a condition does not vectorize. For the same reason
-// floor is not chosen by a test of e, and the input is not clamped to a constant: GCC folds the
-// call through a select with a constant arm.)
+// x^e as 2^(e log2 x), branch-free (`keep` is a product, not a select: docs/performance.md
+// says why).
 inline float pow_exp2(float x, float e) {
   const float floor = ::exp2f(-126.0f / e);  // one call for a whole batch (e = 0: floor 0)
   const float p = ::exp2f(e * ::log2f(x > floor ? x : floor));
@@ -121,7 +114,7 @@ inline LightKind kind_of(const EyeLight& light) {
 }
 
 // One light's share is worked out in three steps, which the batch path runs as loops of their
-// own (so that the powers, squaring steps or libmvec calls, run with few values live):
+// own:
 //   light_geometry   where the light is from the point: att, n.VP, n.h, the spot's cosine
 //   pow_0_0_is_1     the two powers: max(c, 0)^e_j (spot_factor: in the cone or not) and
 //                    max(n.h, 0)^s_m
@@ -145,8 +138,8 @@ inline LightGeometry light_geometry(const EyeLight& light, LightKind kind, vec3 
   // L_j = VP: unit vector from P towards the light; r_j its distance (positional lights).
   // Directional: position.xyz is already the unit direction (lights_to_eye), and the seed says
   // "the attenuation and spotlight terms are ignored": att = spot = 1.
-  // (Every factor is computed and then selected, never skipped: straight-line code vectorizes.
-  // A vector is normalized with one division, 1 / length, and three products.)
+  // (Every factor is computed and then selected, never skipped: the batch runs it for every
+  // point at once. A vector is normalized with one division, 1 / length, and three products.)
   const bool directional = kind.directional;
   // GL_POSITION is homogeneous: the light sits at xyz / w.
   const vec3 to_light = vec3(light.position) / (directional ? 1.0f : light.position.w) - p_eye;

@@ -85,7 +85,7 @@ FragmentOut run_fragment_shader(ShadingMode mode, const FragmentIn& in, const Un
 
 // The render path runs the same fragment shaders over a batch of fragments at once
 // (fragment_batch.h): each program has a batch form made of the same steps, written as loops
-// over the batch that the compiler vectorizes.
+// over the batch.
 struct FragmentBatch;
 struct VaryingsRead;
 // The vertex shader over a run of vertices, out[i] <- vertex_shader(in[i]): Gouraud lights the

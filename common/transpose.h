@@ -4,8 +4,8 @@
 // each fragment's own vertices (a few whole-vertex loads instead of one gather per float) and
 // still hand the shader its arrays.
 //
-// Written with GCC's generic vectors, so that every version of the caller compiles it its own
-// way (AVX-512 and AVX2: 24 shuffles of 8-lane registers; SSE2: pairs of 4-lane ones).
+// Written with vector types and shuffles, so that each instruction-set version of the caller
+// gets its own (docs/performance.md). tests/test_fragment_batch.cpp checks it element by element.
 #pragma once
 
 namespace rayster {

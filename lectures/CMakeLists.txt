@@ -8,7 +8,9 @@
 #                                              tests/check_figures.py), report missing / extra
 #   lecture NOTE commands run                  every ```sh command of the note runs (exit 0)
 #   lecture code markers exist                 every source file a note links carries the
-#                                              note's `// lecture NN:` marker(s)
+#                                              note's `// lecture NN:` marker(s); a fast file
+#                                              (first line "// Must equal REFERENCE ...")
+#                                              carries none and is linked after its reference
 # The figures use Debian's python3 with python3-matplotlib and python3-openimageio.
 set(RAYSTER_FIGURE_PYTHON "/usr/bin/python3" CACHE FILEPATH
     "Python with matplotlib and OpenImageIO for the lecture figures (Debian's)")

@@ -1,3 +1,5 @@
+// bin.cpp: stage 7 (bin.h), the fast path's alone: raster/reference.cpp draws every triangle
+// over the whole image, in the drawing order of drawing_order below, which both share.
 #include "raster/bin.h"
 
 #include <tbb/blocked_range.h>

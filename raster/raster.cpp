@@ -1,3 +1,6 @@
+// Must equal raster/reference.cpp (tests/test_raster_reference.cpp); speed: docs/performance.md
+//
+// raster.cpp: the fast path's outer loop (raster.h): bins of tiles drawn in parallel.
 #include "raster/raster.h"
 
 #include <tbb/blocked_range.h>
@@ -19,7 +22,7 @@ void draw_bin(const Frame& frame, const FrameGeometry& g, std::span<const BinEnt
               const RasterOptions& options, TileState& state) {
   const int width = frame.width(), height = frame.height();
   TriangleSetup s;
-  // lecture 04: for each triangle A (of this tile's bin, in submission order)
+  // Each triangle A of this tile's bin, in drawing order (reference.cpp's loop, per bin).
   for (const BinEntry& entry : entries) {
     setup_triangle(g.triangle(frame, entry), options.fill_rule, frame.options.interp, width, height,
                    s);  // stage 6

@@ -1,3 +1,7 @@
+// Must equal raster/reference.cpp (tests/test_raster_reference.cpp); speed: docs/performance.md
+//
+// rasterize.cpp: stages 8 and 9 for one triangle within one tile, the pixels of reference.cpp's
+// loop (fragment_at, the depth test) visited 8 at a time.
 #include "raster/rasterize.h"
 
 #include <algorithm>
@@ -14,7 +18,7 @@ inline bool inside(double e, bool owns_ties) {
 // What every pixel of a triangle within a tile shares: the planes' steps one pixel right, the
 // fill rule's owners of ties, the tile's first image column, the bounding box's columns (in
 // tile coordinates) and the triangle's id.
-struct Span {
+struct TriangleInTile {
   double dedx0, dedx1, dedx2, dzdx;
   bool owns0, owns1, owns2;
   int tile_x0, first_col, last_col;
@@ -27,10 +31,11 @@ struct Row {
 
 // One pixel, column col of the tile's row: covered (the fill rule, and inside the bounding
 // box), its z, the depth test, and the winner: the same arithmetic as plane_at_pixel. No
-// branches (masks and blends), so the loops over pixels below vectorize.
+// branches (masks and blends), so that 8 pixels run as one vector.
 template <bool kDepthTest, bool kCount>
-[[gnu::always_inline]] inline void test_fragment(const Span& s, const Row& r, int col, float& depth,
-                                                 std::int32_t& winner, std::uint16_t& coverage) {
+[[gnu::always_inline]] inline void test_fragment(const TriangleInTile& s, const Row& r, int col,
+                                                 float& depth, std::int32_t& winner,
+                                                 std::uint16_t& coverage) {
   const double x = s.tile_x0 + col;
   const bool covered = inside(r.e0 + x * s.dedx0, s.owns0) & inside(r.e1 + x * s.dedx1, s.owns1) &
                        inside(r.e2 + x * s.dedx2, s.owns2) & (col >= s.first_col) &
@@ -45,18 +50,18 @@ template <bool kDepthTest, bool kCount>
   if constexpr (kCount) coverage = std::uint16_t(coverage + (covered ? 1 : 0));
 }
 
-// The inner loop's unit: 8 pixels of a row, a fixed vector shape for the compiler.
+// The inner loop's unit: 8 neighbouring pixels of a row.
 constexpr int kPixelBlock = 8;
 
-// The kPixelBlock pixels of a row from column bx on. (The pointers, at column bx of the row,
-// are parameters so that __restrict holds.)
+// The kPixelBlock pixels of a row from column col0 on. (The pointers, at column col0 of the row:
+// parameters, so that __restrict holds.)
 template <bool kDepthTest, bool kCount>
-[[gnu::always_inline]] inline void pixel_block(const Span& s, const Row& r, int bx,
+[[gnu::always_inline]] inline void pixel_block(const TriangleInTile& s, const Row& r, int col0,
                                                float* __restrict depth,
                                                std::int32_t* __restrict winner,
                                                std::uint16_t* __restrict coverage) {
   for (int j = 0; j < kPixelBlock; ++j) {
-    test_fragment<kDepthTest, kCount>(s, r, bx + j, depth[j], winner[j], coverage[j]);
+    test_fragment<kDepthTest, kCount>(s, r, col0 + j, depth[j], winner[j], coverage[j]);
   }
 }
 
@@ -66,13 +71,12 @@ inline Row row_values(const PixelPlanes& p, int y) {
           row_at(p.z, p.dzdy, y)};
 }
 
-// lecture 04: the fast version of the loop "for each pixel (i, j) in A" (reference.cpp)
-// lecture 05: the same edge values and z as plane_at_pixel, 8 pixels at a time
-// The rows ly0..ly1 and columns lx0..lx1 of the tile (the triangle's box within it).
+// reference.cpp's "for every pixel in A" over the rows ly0..ly1 and columns lx0..lx1 of the
+// tile (the triangle's box within it): the same edge values and z as plane_at_pixel.
 template <bool kDepthTest, bool kCount>
 [[gnu::always_inline]] inline void rasterize_rows(const PixelPlanes& p, int lx0, int lx1, int ly0,
                                                   int ly1, std::int32_t id, TileState& st) {
-  const Span s{
+  const TriangleInTile s{
       p.dedx[0],  p.dedx[1], p.dedx[2], p.dzdx, p.owns_ties[0], p.owns_ties[1], p.owns_ties[2],
       st.tile.x0, lx0,       lx1,       id};
   const auto at = [](int ly, int lx) { return ly * TileState::kSide + lx; };
@@ -80,10 +84,10 @@ template <bool kDepthTest, bool kCount>
   if (lx1 - lx0 < kPixelBlock) {
     // A narrow triangle (most of a dense mesh's): one block per row, the same columns in every
     // row (from lx0, moved left where they would pass the tile's right edge).
-    const int bx = std::min(lx0, TileState::kSide - kPixelBlock);
+    const int col0 = std::min(lx0, TileState::kSide - kPixelBlock);
     for (int ly = ly0; ly <= ly1; ++ly) {
-      const int i = at(ly, bx);
-      pixel_block<kDepthTest, kCount>(s, row_values(p, ty0 + ly), bx, st.depth + i, st.winner + i,
+      const int i = at(ly, col0);
+      pixel_block<kDepthTest, kCount>(s, row_values(p, ty0 + ly), col0, st.depth + i, st.winner + i,
                                       st.coverage + i);
     }
     return;

@@ -1,3 +1,6 @@
+// zbuffer.cpp: stage 10's resolve_hit, which the reference loop calls; the fast path's tile
+// state and resolve_tile, which must equal resolve_hit pixel by pixel
+// (tests/test_raster_reference.cpp; speed: docs/performance.md).
 #include "raster/zbuffer.h"
 
 #include <algorithm>
@@ -10,7 +13,7 @@ ResolveSetup resolve_setup(const TriangleSetup& s) {
 
 void TileState::clear(const Tile& t, bool clear_coverage) {
   tile = t;
-  // lecture 04: Z-buffer[i, j] <- FAR
+  // Z-buffer[i, j] <- FAR, for the tile (reference.cpp clears the whole image)
   std::fill(std::begin(depth), std::end(depth), kDepthClear);
   std::fill(std::begin(winner), std::end(winner), -1);
   if (clear_coverage) std::fill(std::begin(coverage), std::end(coverage), std::uint16_t(0));
@@ -55,7 +58,7 @@ constexpr int kShortRun = 4;
     };
     const int n = t.width();
     // Runs of pixels won by the same triangle (long ones on big triangles): the same
-    // arithmetic as resolve_hit, pixel by pixel, in a loop the compiler can vectorize.
+    // arithmetic as resolve_hit, pixel by pixel, in one loop over the run.
     for (int i = 0; i < n;) {
       const std::int32_t w = winner[i];
       int j = i + 1;

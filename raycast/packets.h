@@ -1,7 +1,9 @@
+// Must equal raycast/reference.cpp (tests/test_raycast_reference.cpp); speed: docs/performance.md
+//
 // packets.h: the ray caster's inner loop, shared by the pinhole ray caster (raycaster.cpp), the
 // warped-space one (warped.cpp) and the benchmark's bare loop: a tile cut into 4x4 blocks of
-// pixels, the 16 rays of a block traced at once by rtcIntersect16 (Embree's packets are 3-5x
-// faster than one ray at a time on these machines).
+// pixels, the 16 rays of a block traced at once by rtcIntersect16 (reference.cpp traces the
+// same rays one at a time with rtcIntersect1).
 #pragma once
 
 #include <embree3/rtcore.h>

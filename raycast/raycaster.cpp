@@ -1,5 +1,8 @@
+// Must equal raycast/reference.cpp (tests/test_raycast_reference.cpp); speed: docs/performance.md
+//
 // raycaster.cpp: per pixel, the visible triangle, its barycentrics and its eye depth, found by
-// casting a ray (see raycaster.h). Everything after the Hit is common/fragment_stage.
+// casting a ray (see raycaster.h), 16 rays at a time. Everything after the Hit is
+// common/fragment_stage.
 #include "raycast/raycaster.h"
 
 #include <algorithm>
@@ -18,9 +21,8 @@ struct PacketHits {
   alignas(64) float b2[kPacketSize];
 };
 
-// Every lane of `packet` as a Hit. Branch-free (a miss selects the background's values) over a
-// fixed 16 lanes, into a local the packet cannot overlap: a few vector instructions.
-// lecture 01: select nearest intersection
+// Every lane of `packet` as a Hit, as reference.cpp makes one of an rtcIntersect1 hit.
+// Branch-free (a miss selects the background's values), into a local the packet cannot overlap.
 inline void packet_hits(const RTCRayHit16& packet, PacketHits& out) {
   const Hit background;
   for (int i = 0; i < kPacketSize; ++i) {
@@ -28,8 +30,6 @@ inline void packet_hits(const RTCRayHit16& packet, PacketHits& out) {
     out.depth[i] = hit ? packet.ray.tfar[i] : background.depth;              // t is the eye depth
     out.object[i] = hit ? std::int32_t(packet.hit.geomID[i]) : kBackground;  // geomID = objectID
     out.prim[i] = hit ? std::int32_t(packet.hit.primID[i]) : kBackground;    // primID = triangle
-    // lecture 06: the ray caster's weights, Embree's (u, v) on the 3D triangle
-    // lecture 09: perspective-correct by nature
     out.b1[i] = hit ? packet.hit.u[i] : background.b1;  // Embree's u: the weight of vertex 1
     out.b2[i] = hit ? packet.hit.v[i] : background.b2;  // Embree's v: the weight of vertex 2
   }
@@ -49,8 +49,7 @@ inline void store_lanes(const PacketHits& h, int lane, int n, HitBuffer& hits, s
 
 // The traced packet of the 4x4 block at (x0, y0) to `hits`: each row of the block is four
 // neighbouring pixels of the hit buffer (fewer where the tile's right edge cuts the block).
-// Built, like the fragment stage, for AVX-512, AVX2 and baseline SSE2: a packet's fields are
-// 16-lane vectors.
+// Built for AVX-512, AVX2 and baseline SSE2 (a packet's fields are 16-lane vectors).
 [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), gnu::noinline]] void
 store_packet(const RTCRayHit16& packet, int x0, int y0, const Tile& tile, HitBuffer& hits) {
   PacketHits h;
@@ -70,7 +69,6 @@ store_packet(const RTCRayHit16& packet, int x0, int y0, const Tile& tile, HitBuf
 
 void trace_tile(const EmbreeScene& scene, const Tile& tile, HitBuffer& hits) {
   const Frame& frame = scene.frame();
-  // lecture 01: for each pixel center P_ij
   // Seed: For each pixel center P_ij (16 of them, a 4x4 block, at once: packets.h)
   // Seed: Intersect ray with each object. Select nearest intersection.
   // (Embree's BVH visits only the objects the ray can reach, and keeps the nearest hit in

@@ -28,7 +28,7 @@
 namespace rayster::raycast {
 
 // The ray caster's tiles: 64x64 pixels (256 packets of 4x4), the unit of work of one task
-// (measured: 16x16 tiles render mesh-100k about 7% slower, the per-tile work adding up).
+// (fewer, larger tasks than 16x16: docs/performance.md).
 inline constexpr int kRaycastTileSize = 64;
 static_assert(kRaycastTileSize % kPacketSide == 0, "tiles are made of whole packets");
 

@@ -45,8 +45,9 @@ HitBuffer raycast_reference(const EmbreeScene& scene, RenderCounters* counters) 
       hit.object = std::int32_t(rh.hit.geomID);  // geomID = objectID
       hit.prim = std::int32_t(rh.hit.primID);    // primID = the triangle
       // lecture 06: the ray caster's weights, Embree's (u, v) on the 3D triangle
-      hit.b1 = rh.hit.u;
-      hit.b2 = rh.hit.v;
+      // lecture 09: perspective-correct by nature (found on the triangle in world space)
+      hit.b1 = rh.hit.u;  // Embree's u: the weight of vertex 1
+      hit.b2 = rh.hit.v;  // Embree's v: the weight of vertex 2
       hits.set(x, y, hit);
       ++count.pixels_shaded;
     }

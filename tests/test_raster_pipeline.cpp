@@ -166,7 +166,7 @@ TEST_CASE("explain walks the reference loop and shows the z plane stepping", "[r
     for (const auto& t : e.triangles) {
       for (const auto& p : t.pieces) {
         if (p.setup.degenerate) continue;
-        // The numbers are the reference loop's own, and the fast kernel's (probe_fragment).
+        // The numbers are the reference loop's own, and the fast loop's (probe_fragment).
         const raster::PixelPlanes planes = raster::pixel_planes(p.setup);
         const raster::PixelFragment f = raster::fragment_at(planes, pixel.x, pixel.y);
         const raster::FragmentProbe probe = raster::probe_fragment(p.setup, pixel.x, pixel.y);

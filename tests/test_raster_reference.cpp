@@ -1,5 +1,5 @@
 // raster/reference.cpp, the z-buffer loop as the slide reads it, against the render's fast
-// loop (raster/raster.h: bins, tiles, the vectorized kernel): the same visibility buffer, bit
+// loop (raster/raster.h: bins, tiles, 8 pixels at a time): the same visibility buffer, bit
 // for bit, on every scene of scenes/ and of the tests' scenes, in both interpolation modes,
 // with and without the depth test; and the fast loop's image does not depend on its bin size.
 // Counters of the reference loop against a scene counted by hand.
@@ -51,7 +51,7 @@ TEST_CASE("the reference z-buffer loop gives the fast loop's hits bit for bit on
   const std::vector<std::string> scenes = rayster::testing::all_scene_files();
   REQUIRE(scenes.size() >= 20);
   for (const std::string& path : scenes) {
-    // 203x117: not a multiple of the bins or of the kernel's blocks of 8 pixels.
+    // 203x117: not a multiple of the bins or of rasterize.cpp's blocks of 8 pixels.
     for (const auto& [w, h] : {std::pair{320, 240}, std::pair{203, 117}}) {
       for (const Interpolation interp : {Interpolation::Perspective, Interpolation::Affine}) {
         for (const bool depth_test : {true, false}) {

@@ -27,6 +27,12 @@
       on a file that carries the note's marker `// lecture NN:` (NN: the note's number); every
       marker the note quotes (`// lecture NN: what`) must be in the file linked on the same
       line; every relative link (files, figures) must exist.
+      FAST FILES: a source file whose first line is
+        // Must equal REFERENCE[ to rounding] (TEST); speed: docs/performance.md
+      is a fast version of REFERENCE. Markers belong in the reference code, so a fast file
+      carries none (every such file of the source folders is checked), REFERENCE and TEST must
+      exist, and a note may link a fast file only after linking its REFERENCE (earlier in the
+      note, or earlier in the same paragraph), in a paragraph that calls it "faster".
 """
 from __future__ import annotations
 
@@ -44,6 +50,9 @@ SOURCE_SUFFIXES = {".h", ".cpp", ".cmake", ".in"}
 LINK = re.compile(r"\]\(([^)\s]+)\)")
 EXPECT_EXIT = re.compile(r"#\s*exits\s+(\d+)\b")  # `rayster ... # exits 1`: that exit code is expected
 MARKER = re.compile(r"//\s*lecture (\d\d): ([^`]+?)\s*`")
+FAST_OPENING = re.compile(r"// Must equal (\S+)(?: to rounding)? \((tests/\S+)\); speed: docs/performance\.md$")
+ANY_MARKER = re.compile(r"//\s*lecture \d\d:")
+SOURCE_FOLDERS = ("app", "common", "compare", "gl", "raster", "raycast")
 
 
 def sh_commands(note: Path):
@@ -237,12 +246,48 @@ def blocks(note: Path):
         yield first, " ".join(lines)
 
 
+def fast_reference(source: Path):
+    """For a fast file (its first line FAST_OPENING): (reference, test) as repository paths;
+    else None."""
+    lines = source.read_text().splitlines()
+    m = FAST_OPENING.match(lines[0]) if lines else None
+    return (REPO / m.group(1), REPO / m.group(2)) if m else None
+
+
+def check_fast_files(failures) -> int:
+    """Every fast file of the source folders: no lecture marker, its reference and test exist."""
+    count = 0
+    for folder in SOURCE_FOLDERS:
+        for source in sorted((REPO / folder).glob("*")):
+            if source.suffix not in (".h", ".cpp"):
+                continue
+            fast = fast_reference(source)
+            if not fast:
+                first = source.read_text().partition("\n")[0]
+                if first.startswith("// Must equal"):
+                    failures.append(f"{source.relative_to(REPO)}:1: not the fast file's opening line "
+                                    f"(// Must equal REFERENCE (TEST); speed: docs/performance.md): {first}")
+                continue
+            count += 1
+            rel = source.relative_to(REPO)
+            for path in fast:
+                if not path.is_file():
+                    failures.append(f"{rel}:1: names {path.relative_to(REPO)}, which does not exist")
+            for number, line in enumerate(source.read_text().splitlines(), 1):
+                if ANY_MARKER.search(line):
+                    failures.append(f"{rel}:{number}: a fast file carries a lecture marker (it belongs "
+                                    f"in {fast[0].relative_to(REPO)}): {line.strip()}")
+    return count
+
+
 def check_markers(notes: list[Path]) -> int:
     failures, checked, quoted = [], 0, 0
+    fast_files = check_fast_files(failures)
     for note in notes:
         rel = note.relative_to(REPO) if note.is_relative_to(REPO) else note
         m = re.match(r"(\d\d)-", note.name)
         number = m.group(1) if m else None
+        linked: list[Path] = []  # the note's links so far, in order
         for line_no, text in blocks(note):
             sources = []
             for link in LINK.findall(text):
@@ -252,11 +297,22 @@ def check_markers(notes: list[Path]) -> int:
                 if not target.exists():
                     failures.append(f"{rel}:{line_no}: broken link {link}")
                     continue
-                if number and target.suffix in SOURCE_SUFFIXES:
+                fast = fast_reference(target) if target.suffix in (".h", ".cpp") else None
+                if number and fast:
+                    # The one-sentence mention of the fast path: after the reference, no marker.
+                    checked += 1
+                    if fast[0] not in linked:
+                        failures.append(f"{rel}:{line_no}: links the fast {link} before its reference "
+                                        f"{fast[0].relative_to(REPO)}")
+                    if "faster" not in text:
+                        failures.append(f"{rel}:{line_no}: links the fast {link} without saying it is "
+                                        f"the faster version of {fast[0].relative_to(REPO)}")
+                elif number and target.suffix in SOURCE_SUFFIXES:
                     checked += 1
                     sources.append(target)
                     if f"// lecture {number}:" not in target.read_text():
                         failures.append(f"{rel}:{line_no}: {link} has no `// lecture {number}:` marker")
+                linked.append(target)
             if not number:
                 continue  # README.md: links only
             for marker_no, what in MARKER.findall(text):
@@ -270,8 +326,8 @@ def check_markers(notes: list[Path]) -> int:
                                     f"{', '.join(str(t.relative_to(REPO)) for t in sources)}")
     for f in failures:
         print("FAIL:", f, file=sys.stderr)
-    print(f"{len(notes)} notes, {checked} links to source files and {quoted} quoted markers checked, "
-          f"{len(failures)} failures")
+    print(f"{len(notes)} notes, {checked} links to source files, {quoted} quoted markers and "
+          f"{fast_files} fast files checked, {len(failures)} failures")
     return 1 if failures else 0
 
 
