@@ -127,6 +127,26 @@ std::string render_command(const char* renderer, const std::string& scene_path,
   return cmd + extra;
 }
 
+// Scene mode and --against render SCENE as `rayster raycast` and `rayster raster` do: the
+// options parsed, the scene loaded, edited (--set) and sized by the same prepare().
+Scene prepare_scene(const CompareArgs& args, const std::string& scene_path,
+                    RenderOptions& options) {
+  RenderArgs render;
+  render.scene_path = scene_path;
+  render.shading = args.shading.empty() ? "phong" : args.shading;
+  render.size = args.size;
+  render.cull = args.cull;
+  render.threads = args.threads;
+  render.path = args.path;
+  render.set = args.set;
+  render.quiet = args.quiet;
+  render.output_required = false;  // compare writes its own folder (--out)
+  Scene scene = prepare(render);
+  options = render.options;
+  options.interp = parse_interp(args.interp);
+  return scene;
+}
+
 [[noreturn]] void exit_disagree() {
   // Everything is written; leave with the disagreement's own exit code (main returns it).
   throw ExitStatus{compare::kExitDisagree};
@@ -179,16 +199,8 @@ void run_scene_mode(const CompareArgs& args) {
     throw InputError(
         "", "--scene",
         "is for file mode (A.exr B.exr); in scene mode give the scene as the argument");
-  RenderOptions base;
-  base.shading = parse_shading(args.shading.empty() ? "phong" : args.shading);
-  base.interp = parse_interp(args.interp);
-  base.cull = parse_cull(args.cull);
-  base.threads = args.threads;
-  base.path = parse_path(args.path);
   const compare::Mutation* mutation =
       args.mutate.empty() ? nullptr : &compare::find_mutation(args.mutate);
-  std::optional<ivec2> size;
-  if (!args.size.empty()) size = parse_size(args.size, "--size");
   if (args.out.empty()) throw InputError("", "--out", "an output folder is required (--out DIR)");
 
   // Everything that can be wrong with the input is found before anything is written.
@@ -202,12 +214,8 @@ void run_scene_mode(const CompareArgs& args) {
           scene_path, "--mutate",
           fmt::format("the scene of mutation {} is not here; give a SCENE", mutation->name));
   }
-  Scene scene = load_scene_with_overrides(scene_path, parse_overrides(args.set));
-  note_scene_warnings(scene);
-  if (size) {
-    scene.image.width = size->x;
-    scene.image.height = size->y;
-  }
+  RenderOptions base;
+  const Scene scene = prepare_scene(args, scene_path, base);
   // --with-gl: the third render first, so that a build without OpenGL, or a scene GL cannot
   // draw (too many lights), fails before anything is written.
   if (args.with_gl && mutation)
@@ -400,18 +408,9 @@ void run_against_mode(const CompareArgs& args) {
     throw InputError("", "--scene", "does not go with --against: give the scene as the argument");
   if (args.interp != "perspective")
     throw InputError("", "--interp", "does not go with --against (Rayster renders correctly)");
-  RenderOptions options;
-  options.shading = parse_shading(args.shading.empty() ? "phong" : args.shading);
-  options.cull = parse_cull(args.cull);
-  options.threads = args.threads;
-  std::optional<ivec2> size;
-  if (!args.size.empty()) size = parse_size(args.size, "--size");
   const std::string scene_path = args.inputs.empty() ? "" : args.inputs[0];
-  Scene scene = scene_path.empty() ? default_scene() : load_scene(scene_path);
-  if (size) {
-    scene.image.width = size->x;
-    scene.image.height = size->y;
-  }
+  RenderOptions options;
+  const Scene scene = prepare_scene(args, scene_path, options);
   const compare::GradedImage image = compare::read_graded_image(args.against);
   if (image.fb.width != scene.image.width || image.fb.height != scene.image.height)
     throw InputError(
@@ -424,7 +423,8 @@ void run_against_mode(const CompareArgs& args) {
   const compare::Reference reference = compare::render_reference(scene, options, renderer);
   const std::string shading = to_string(options.shading);
   const std::string extra = (options.cull == CullMode::Back ? " --cull back" : std::string()) +
-                            (renderer == "raycast" ? " --robust" : "");
+                            (renderer == "raycast" ? " --robust" : "") +
+                            override_arguments(parse_overrides(args.set));
   compare::GradeInput in;
   in.reference = &reference;
   in.image = &image;

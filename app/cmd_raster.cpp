@@ -15,7 +15,6 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "app/render_cli.h"
-#include "app/terms_export.h"
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/input_file.h"
@@ -36,7 +35,6 @@ struct RasterArgs {
   std::string steps;  // --steps DIR ("" = none)
   int every = 1;
   bool every_given = false;
-  std::string terms;  // --terms OUT.exr ("" = none)
   std::string order = "submission";
 };
 
@@ -93,7 +91,6 @@ void run_raster(RasterArgs& args) {
     check_folder_not_inputs(
         args.steps, {"color_*.png", "mask_*.png", "depth_*.png", "contact_sheet.png", "steps.gif"},
         "--steps");
-  if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
 
   // --threads N: every parallel loop of the frame (the shared vertex stage included) runs
   // with at most N workers (the limit is applied by the option itself, app/options.h).
@@ -108,11 +105,10 @@ void run_raster(RasterArgs& args) {
       fmt::print("{}", raster::to_string(e, frame));
   }
   const bool reference = args.render.options.path == RenderPath::Reference;
-  if (!args.render.output.empty() || !args.terms.empty() || args.render.counters ||
-      args.render.profile_row) {
+  if (args.render.renders()) {
     raster::RasterOptions render_options = options;
-    render_options.keep_hits = !args.terms.empty();  // the visibility buffer, for --terms only
-    render_options.aovs = args.render.needs_aovs();  // the PNG needs the colour only
+    // The visibility buffer for --terms only, the colour only for a PNG.
+    static_cast<OutputOptions&>(render_options) = args.render.outputs();
     raster::Rasterizer rasterizer(render_options);
     Framebuffer reference_fb;
     HitBuffer reference_hits;
@@ -125,10 +121,7 @@ void run_raster(RasterArgs& args) {
     RenderArgs out = args.render;
     out.quiet = quiet;
     write_outputs(out, fb);
-    if (!args.terms.empty()) {
-      write_terms_exr(frame, hits, args.terms);
-      if (!quiet) fmt::print("wrote {}\n", args.terms);
-    }
+    write_terms(out, frame, hits);
     if (args.render.counters) {
       if (args.render.json)
         fmt::print("{}\n", to_json(counters, "raster").dump(2));
@@ -179,10 +172,7 @@ void add_raster_command(CLI::App& app) {
                   "by primID), reverse, or shuffle[:SEED]; the final image is the same in every "
                   "order (with --steps the frames are not)")
       ->capture_default_str();
-  no_empty_path(cmd->add_option(
-      "--terms", args->terms,
-      "Also write the lighting equation's terms (emission, global ambient, per light "
-      "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)"));
+  add_terms_option(*cmd, args->render);
   cmd->callback([args] { run_raster(*args); });
 }
 

@@ -12,7 +12,6 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "app/render_cli.h"
-#include "app/terms_export.h"
 #include "common/error.h"
 #include "common/frame.h"
 #include "common/input_file.h"
@@ -31,7 +30,6 @@ namespace {
 struct RaycastArgs {
   RenderArgs render;
   bool robust = false;
-  std::string terms;    // --terms OUT.exr ("" = none)
   bool warped = false;  // --warped: parallel rays in NDC (raycast/warped.h)
   std::string steps;    // --steps DIR ("" = none)
   int every = 1;
@@ -48,7 +46,6 @@ void run_warped(RaycastArgs& args) {
                      "cannot be combined with --warped (the steps follow the perspective caster's "
                      "tiles)");
   const Scene scene = prepare(args.render);
-  if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
   const Frame frame = make_frame(scene, args.render.options);
   const raycast::WarpedScene warped(frame, raycast::render_scene_options(frame, args.robust));
   if (!args.render.quiet && !args.render.json)
@@ -64,27 +61,23 @@ void run_warped(RaycastArgs& args) {
       fmt::print("{}\n", raycast::to_json(e, frame).dump(2));
     else
       fmt::print("{}", raycast::to_string(e, frame));
-    if (args.render.output.empty() && args.terms.empty()) return;
+    if (args.render.output.empty() && args.render.terms.empty()) return;
   }
   raycast::RaycastOptions options;
+  static_cast<OutputOptions&>(options) = args.render.outputs();  // the PNG: the colour only
   options.robust = args.robust;
   options.progress = !args.render.quiet;
-  options.aovs = args.render.needs_aovs();  // the PNG needs the colour only
-  HitBuffer hits;                           // the visibility buffer, kept only for --terms
+  HitBuffer hits;  // the visibility buffer, kept only for --terms
   const Framebuffer fb =
-      raycast::render_warped(warped, options, args.terms.empty() ? nullptr : &hits);
+      raycast::render_warped(warped, options, args.render.needs_hits() ? &hits : nullptr);
   write_outputs(args.render, fb);
-  if (!args.terms.empty()) {
-    write_terms_exr(frame, hits, args.terms);
-    if (!args.render.quiet) fmt::print("wrote {}\n", args.terms);
-  }
+  write_terms(args.render, frame, hits);
 }
 
 void run_raycast(RaycastArgs& args) {
   if (args.warped) return run_warped(args);
   // Everything that can be wrong with the input is found here, before any work.
   const Scene scene = prepare(args.render);
-  if (!args.terms.empty()) check_terms_output(args.terms, args.render.scene_path);
   const Frame frame = make_frame(scene, args.render.options);
   const raycast::StepsOptions steps{args.steps, args.every};
   if (args.every_given && args.steps.empty())
@@ -105,14 +98,13 @@ void run_raycast(RaycastArgs& args) {
     }
   }
   const bool reference = args.render.options.path == RenderPath::Reference;
-  if (!args.render.output.empty() || !args.terms.empty() || args.render.counters ||
-      args.render.profile_row) {
+  if (args.render.renders()) {
     raycast::RaycastOptions options;
+    static_cast<OutputOptions&>(options) = args.render.outputs();  // the PNG: the colour only
     options.robust = args.robust;
     options.progress = !args.render.quiet && !args.render.json;
-    options.aovs = args.render.needs_aovs();  // the PNG needs the colour only
-    HitBuffer hits;                           // the visibility buffer, kept only for --terms
-    HitBuffer* keep = args.terms.empty() ? nullptr : &hits;
+    HitBuffer hits;  // the visibility buffer, kept only for --terms
+    HitBuffer* keep = options.keep_hits ? &hits : nullptr;
     RenderCounters counters;
     const Framebuffer fb =
         reference ? raycast::render_reference(embree, options.aovs, keep,
@@ -121,10 +113,7 @@ void run_raycast(RaycastArgs& args) {
     RenderArgs out = args.render;
     out.quiet = args.render.quiet || args.render.json;
     write_outputs(out, fb);
-    if (!args.terms.empty()) {
-      write_terms_exr(frame, hits, args.terms);
-      if (!out.quiet) fmt::print("wrote {}\n", args.terms);
-    }
+    write_terms(out, frame, hits);
     if (args.render.counters) {
       if (args.render.json)
         fmt::print("{}\n", to_json(counters, "raycast").dump(2));
@@ -152,10 +141,7 @@ void add_raycast_command(CLI::App& app) {
   cmd->add_flag("--robust", args->robust,
                 "Embree's robust mode (RTC_SCENE_FLAG_ROBUST): watertight (no ray slips through a "
                 "shared edge), 10-20% slower");
-  no_empty_path(cmd->add_option(
-      "--terms", args->terms,
-      "Also write the lighting equation's terms (emission, global ambient, per light "
-      "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)"));
+  add_terms_option(*cmd, args->render);
   cmd->add_flag(
       "--warped", args->warped,
       "Warp the scene into NDC (the projective transform, near-clipped before the "

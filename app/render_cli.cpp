@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/options.h"
+#include "app/terms_export.h"
 #include "common/error.h"
 #include "common/image_io.h"
 #include "common/input_file.h"
@@ -70,6 +71,13 @@ void add_path_options(CLI::App& cmd, RenderArgs& args) {
                "Count what the render did (rays, triangles set up, fragments tested and written, "
                "depth-test failures, overdraw) and print it (JSON with --json); renders through "
                "the reference path");
+}
+
+void add_terms_option(CLI::App& cmd, RenderArgs& args) {
+  no_empty_path(cmd.add_option(
+      "--terms", args.terms,
+      "Also write the lighting equation's terms (emission, global ambient, per light "
+      "ambient, diffuse, specular; unclamped) as float OpenEXR layers (.exr)"));
 }
 
 namespace {
@@ -170,7 +178,8 @@ Scene prepare(RenderArgs& args) {
     args.profile_row = parse_int(args.profile, "--profile", "a row number");
     args.quiet = true;  // standard output is the CSV alone
   }
-  if (args.output.empty() && !args.explain_pixel && !args.counters && !args.profile_row)
+  if (args.output_required && args.output.empty() && !args.explain_pixel && !args.counters &&
+      !args.profile_row)
     throw InputError("", "-o",
                      "an output image is required (-o OUT.png), unless --explain X,Y, "
                      "--counters or --profile ROW is given");
@@ -183,6 +192,7 @@ Scene prepare(RenderArgs& args) {
   // Now that every file the scene reads is known: no output may be one of them.
   if (!args.output.empty()) check_not_an_input(args.output, "-o");
   if (!args.aov.empty()) check_not_an_input(args.aov, "--aov");
+  if (!args.terms.empty()) check_terms_output(args.terms, args.scene_path);
   note_scene_warnings(scene);
   if (size) {
     scene.image.width = size->x;
@@ -231,6 +241,12 @@ void write_outputs(const RenderArgs& args, const Framebuffer& fb) {
     if (!args.aov.empty()) fmt::print("wrote {}\n", args.aov);
   }
   if (args.profile_row) print_profile(fb, *args.profile_row);
+}
+
+void write_terms(const RenderArgs& args, const Frame& frame, const HitBuffer& hits) {
+  if (args.terms.empty()) return;
+  write_terms_exr(frame, hits, args.terms);
+  if (!args.quiet) fmt::print("wrote {}\n", args.terms);
 }
 
 }  // namespace rayster::app

@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "common/frame.h"
 #include "common/framebuffer.h"
+#include "common/hit.h"
 #include "common/math.h"
 #include "common/render_options.h"
 #include "common/scene.h"
@@ -32,6 +34,8 @@ struct RenderArgs {
   bool quiet = false;
   std::string path = "fast";     // --path fast|reference (raycast, raster)
   bool counters = false;         // --counters (raycast, raster): through the reference path
+  std::string terms;             // --terms OUT.exr (raycast, raster; "" = none)
+  bool output_required = true;   // -o (or a printing option) must be given; compare: false
   std::string profile;           // --profile ROW ("" = none)
   std::vector<std::string> set;  // --set POINTER=VALUE, in order (common/scene_overrides.h)
   std::string memory_budget;     // --memory-budget SIZE ("" = common/memory_budget.h's default)
@@ -43,6 +47,15 @@ struct RenderArgs {
 
   // The render must keep every AOV (--aov, --profile), not only the colour.
   bool needs_aovs() const { return !aov.empty() || profile_row.has_value(); }
+  // The render must keep the image's visibility buffer (--terms reads it).
+  bool needs_hits() const { return !terms.empty(); }
+  // What the renderer's outer loop keeps and writes for these options.
+  OutputOptions outputs() const { return {needs_hits(), needs_aovs()}; }
+  // Something is to be rendered (an image, the terms, the counters or a profile row), not
+  // only explained.
+  bool renders() const {
+    return !output.empty() || !terms.empty() || counters || profile_row.has_value();
+  }
 };
 
 // Adds the shared options to a subcommand. `output_required`: -o must be given unless
@@ -52,17 +65,24 @@ void add_render_options(CLI::App& cmd, RenderArgs& args);
 // --path fast|reference and --counters (the renderers with a reference path: raycast, raster).
 void add_path_options(CLI::App& cmd, RenderArgs& args);
 
+// --terms OUT.exr (raycast, raster): checked by prepare(), written by write_terms().
+void add_terms_option(CLI::App& cmd, RenderArgs& args);
+
 // The bytes a render holds per pixel at once (the memory budget's estimate); `aovs`: with
 // the AOV arrays and their EXR image.
 std::uint64_t render_bytes_per_pixel(bool aovs);
 
 // Parses the option strings (throws InputError for bad values), loads the scene, applies
 // --size, checks the explain pixel against the image, that the outputs can be written and
-// are none of the scene's files, and that the render's buffers fit the memory budget.
+// are none of the scene's files, and that the render's buffers fit the memory budget. Every
+// command that renders a scene (raycast, raster, compare) starts here.
 Scene prepare(RenderArgs& args);
 
 // Writes the PNG (and the EXR if asked) atomically; with --profile ROW, prints that row as CSV.
 void write_outputs(const RenderArgs& args, const Framebuffer& fb);
+
+// With --terms: writes the lighting equation's terms at `hits` (app/terms_export.h).
+void write_terms(const RenderArgs& args, const Frame& frame, const HitBuffer& hits);
 
 // Adds `--set POINTER=VALUE` (repeatable) to a subcommand that reads a scene.
 void add_set_option(CLI::App& cmd, std::vector<std::string>& set);

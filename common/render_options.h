@@ -33,13 +33,21 @@ struct Mutations {
 // raycast/reference.cpp), which the tests prove gives the same hits.
 enum class RenderPath { Fast, Reference };
 
+// The choices every stage reads from the Frame (frame.options), in both renderers.
 struct RenderOptions {
   ShadingMode shading = ShadingMode::Phong;
   Interpolation interp = Interpolation::Perspective;
   CullMode cull = CullMode::None;
-  int threads = 0;  // worker threads; 0 = one per core
+  int threads = 0;  // worker threads, every parallel loop of the render; 0 = one per core
   RenderPath path = RenderPath::Fast;
   Mutations mutations;
+};
+
+// What a renderer's outer loop keeps and writes: the same two choices in both renderers
+// (raster::RasterOptions and raycast::RaycastOptions are made of these and their own).
+struct OutputOptions {
+  bool keep_hits = true;  // keep the image's visibility buffer (the renderer's hits())
+  bool aovs = true;       // every AOV; false: the colour only (Framebuffer::has_aovs)
 };
 
 std::string to_string(ShadingMode m);    // "flat", "gouraud", "phong"

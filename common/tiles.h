@@ -22,10 +22,17 @@ struct Tile {
 
 std::vector<Tile> make_tiles(int width, int height, int tile_size = kTileSize);
 
+// The task arena a render's parallel work runs in: `threads` workers (RenderOptions::threads;
+// 0: one per core). The one place a render's thread count becomes TBB's; the command line caps
+// it at the cores (app/options.h, apply_thread_limit).
+inline tbb::task_arena render_arena(int threads) {
+  return tbb::task_arena(threads > 0 ? threads : tbb::task_arena::automatic);
+}
+
 // Runs f(tile) for every tile with `threads` workers (0: one per core).
 template <class F>
 void parallel_for_tiles(const std::vector<Tile>& tiles, int threads, F&& f) {
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  tbb::task_arena arena = render_arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size()),
                       [&](const tbb::blocked_range<std::size_t>& r) {
@@ -37,7 +44,7 @@ void parallel_for_tiles(const std::vector<Tile>& tiles, int threads, F&& f) {
 // Runs f(i) for i in [0, n) with `threads` workers (0: one per core).
 template <class F>
 void parallel_for_index(std::size_t n, int threads, F&& f) {
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  tbb::task_arena arena = render_arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
                       [&](const tbb::blocked_range<std::size_t>& r) {

@@ -1,9 +1,12 @@
 // options.h: the rasterizer's own settings, beside the shared RenderOptions (shading, --interp,
-// --cull, --threads) that every stage reads from the Frame.
+// --cull, --threads, --path) that every stage reads from the Frame and the shared
+// OutputOptions (common/render_options.h).
 #pragma once
 
 #include <cstdint>
 #include <string>
+
+#include "common/render_options.h"
 
 namespace rayster::raster {
 
@@ -31,12 +34,11 @@ struct Order {
   std::uint64_t seed = 1;  // Shuffle only
 };
 
-struct RasterOptions {
+// The shared OutputOptions (keep_hits, aovs) and the rasterizer's own settings.
+struct RasterOptions : OutputOptions {
   bool depth_test = true;  // false: --no-depth-test, last writer wins
   FillRule fill_rule = FillRule::TopLeft;
   bool count_coverage = false;  // also count fragments per pixel (overdraw; tests)
-  bool keep_hits = true;        // Rasterizer::render keeps the image's visibility buffer (hits())
-  bool aovs = true;             // every AOV; false: the colour only (Framebuffer::has_aovs)
   // The fast path's bin tiles: side x side pixels, a multiple of 8 up to 128 (kBinTileSize).
   // No pixel depends on it (tests/test_raster_reference.cpp); only the speed does.
   int bin_size = 128;

@@ -65,8 +65,7 @@ void Rasterizer::run(const Frame& frame, bool shade) {
     fb_ = Framebuffer(width, height, background, options_.aovs);
   if (options_.count_coverage) coverage_.assign(std::size_t(width) * height, 0);
 
-  tbb::task_arena arena(frame.options.threads > 0 ? frame.options.threads
-                                                  : tbb::task_arena::automatic);
+  tbb::task_arena arena = render_arena(frame.options.threads);
   arena.execute([&] {
     bin_frame(frame, geometry_, options_.bin_size);  // stages 2-7
     order_bins(geometry_, options_.order);           // --order

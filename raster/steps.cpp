@@ -115,7 +115,7 @@ struct Stepper::State {
       : frame(f),
         options(o),
         draw_options(o),
-        arena(f.options.threads > 0 ? f.options.threads : tbb::task_arena::automatic),
+        arena(render_arena(f.options.threads)),
         hits(f.width(), f.height()),
         depth(std::size_t(f.width()) * f.height(), kDepthClear),
         step(std::size_t(f.width()) * f.height(), 0) {}

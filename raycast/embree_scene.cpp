@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/tiles.h"
+
 namespace rayster::raycast {
 
 namespace {
@@ -110,7 +112,7 @@ void EmbreeScene::build() {
 
   const auto start = std::chrono::steady_clock::now();
   // The build runs on Embree's TBB tasks, inside an arena of the requested size.
-  tbb::task_arena arena(options_.threads > 0 ? options_.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena = render_arena(options_.threads);
   arena.execute([&] { rtcCommitScene(scene_); });
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   check_embree_error("building the Embree BVH");

@@ -32,11 +32,10 @@ namespace rayster::raycast {
 inline constexpr int kRaycastTileSize = 64;
 static_assert(kRaycastTileSize % kPacketSide == 0, "tiles are made of whole packets");
 
-struct RaycastOptions {
-  bool robust = false;    // --robust: RTC_SCENE_FLAG_ROBUST
-  bool progress = true;   // a progress line on a terminal for renders over a second
-  bool keep_hits = true;  // Raycaster::render keeps the image's visibility buffer (hits())
-  bool aovs = true;       // every AOV; false: the colour only (Framebuffer::has_aovs)
+// The shared OutputOptions (keep_hits, aovs) and the ray caster's own settings.
+struct RaycastOptions : OutputOptions {
+  bool robust = false;   // --robust: RTC_SCENE_FLAG_ROBUST
+  bool progress = true;  // a progress line on a terminal for renders over a second
 };
 
 // The ray the render casts for pixel (x, y): Camera::pixel_ray (through the pixel centre,

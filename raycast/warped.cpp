@@ -5,6 +5,8 @@
 
 #include <cassert>
 
+#include "common/tiles.h"
+
 namespace rayster::raycast {
 
 WarpedScene::WarpedScene(const Frame& frame, const EmbreeSceneOptions& options) : frame_(&frame) {
@@ -38,7 +40,7 @@ WarpedScene::WarpedScene(const Frame& frame, const EmbreeSceneOptions& options) 
       rtcReleaseGeometry(geometry);
     }
     check_embree_error("building the Embree scene of the warped space");
-    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    tbb::task_arena arena = render_arena(options.threads);
     arena.execute([&] { rtcCommitScene(scene_); });
     check_embree_error("building the Embree BVH of the warped space");
   } catch (...) {
