@@ -26,7 +26,7 @@ void rasterize_in_tile(const TriangleSetup& s, std::int32_t id, TileState& state
                        const RasterOptions& options);
 
 // What the inner loop computes at one pixel, exactly as it computes it (the same arithmetic,
-// in the same order): for --explain and the tests.
+// in the same order), for the tests that hold it to reference.cpp's fragment_at.
 struct FragmentProbe {
   std::array<double, 3> e{};          // edge function values at the pixel centre
   std::array<bool, 3> inside_edge{};  // each edge's verdict, fill rule included

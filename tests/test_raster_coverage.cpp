@@ -273,7 +273,8 @@ TEST_CASE("coverage is the same across tile borders as inside a tile", "[raster]
 }
 
 TEST_CASE("the probe reports what the inner loop decided", "[raster]") {
-  // probe_fragment (used by --explain) agrees with rasterize_in_tile at every pixel.
+  // probe_fragment (the fast loop's arithmetic at one pixel) agrees with rasterize_in_tile at
+  // every pixel.
   const WindowTriangle t = window_triangle({3.1f, 70.2f}, {90.6f, 60.5f}, {40.3f, 120.9f});
   const auto pixels = covered(t, 128, 128);
   const TriangleSetup s =
