@@ -225,10 +225,11 @@ void run_bench_compare(const BenchCompareArgs& args) {
   fmt::print("  (renders: ray caster {:.1f} ms, rasterizer {:.1f} ms, not counted)\n",
              pair.raycast_seconds * 1e3, pair.raster_seconds * 1e3);
   fmt::print(
-      "  classes: {} agree, {} edge tie, {} crossing tie, {} silhouette tie, {} shading tie, {} "
-      "mismatch\n",
+      "  classes: {} agree, {} edge tie, {} crossing tie, {} coplanar tie, {} silhouette tie, {} "
+      "shading tie, {} mismatch\n",
       classes.count(compare::PixelClass::Agree), classes.count(compare::PixelClass::EdgeTie),
       classes.count(compare::PixelClass::CrossingTie),
+      classes.count(compare::PixelClass::CoplanarTie),
       classes.count(compare::PixelClass::SilhouetteTie),
       classes.count(compare::PixelClass::ShadingTie), classes.count(compare::PixelClass::Mismatch));
   fmt::print("  {:<38} {:>9} {:>10} {:>12}\n", "part", "best ms", "median ms", "cpu ms (best)");

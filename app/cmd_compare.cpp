@@ -113,7 +113,7 @@ void prepare_output_folder(const std::string& dir) {
   check_folder_not_inputs(dir,
                           {"a.png", "b.png", "classes.png", "color_diff.png", "depth_diff.png",
                            "renders.png", "terms.png", "against.png", "rayster.png", "*.exr",
-                           "report.json", "report.html", "pairs.json", "against.json"},
+                           "report.json", "report.html", "pairs.json", "against.json", "depth.png"},
                           "--out");
 }
 

@@ -244,7 +244,7 @@ void grade_aovs(const GradeInput& in, const Tolerances& tol, GradeResult& r) {
   r.covered = cl.covered;
   r.mismatches = cl.count(PixelClass::Mismatch);
   r.edge_ties = cl.count(PixelClass::EdgeTie) + cl.count(PixelClass::CrossingTie) +
-                cl.count(PixelClass::ShadingTie);
+                cl.count(PixelClass::CoplanarTie) + cl.count(PixelClass::ShadingTie);
   r.silhouette_ties = cl.count(PixelClass::SilhouetteTie);
   r.agree = cl.count(PixelClass::Agree);
   r.ties_allowed = allowed_ties(cl.covered, tol.max_silhouette_tie_fraction, tol);

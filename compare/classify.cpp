@@ -24,6 +24,8 @@ PixelClass class_of(Detail d) {
       return PixelClass::EdgeTie;
     case Detail::Crossing:
       return PixelClass::CrossingTie;
+    case Detail::Coplanar:
+      return PixelClass::CoplanarTie;
     case Detail::SilhouetteA:
     case Detail::SilhouetteB:
     case Detail::SilhouetteOverA:
@@ -37,14 +39,16 @@ PixelClass class_of(Detail d) {
 }
 
 std::string_view name(PixelClass c) {
-  constexpr std::string_view names[kClassCount] = {"agree",          "edge tie",    "crossing tie",
-                                                   "silhouette tie", "shading tie", "mismatch"};
+  constexpr std::string_view names[kClassCount] = {"agree",        "edge tie",       "crossing tie",
+                                                   "coplanar tie", "silhouette tie", "shading tie",
+                                                   "mismatch"};
   return names[std::size_t(c)];
 }
 
 std::string_view key(PixelClass c) {
-  constexpr std::string_view keys[kClassCount] = {"agree",          "edge_tie",    "crossing_tie",
-                                                  "silhouette_tie", "shading_tie", "mismatch"};
+  constexpr std::string_view keys[kClassCount] = {"agree",        "edge_tie",       "crossing_tie",
+                                                  "coplanar_tie", "silhouette_tie", "shading_tie",
+                                                  "mismatch"};
   return keys[std::size_t(c)];
 }
 
@@ -56,6 +60,7 @@ std::string_view name(Detail d) {
       "shared vertex",
       "nearby triangle (no scene)",
       "surfaces cross",
+      "coincident surfaces (one plane)",
       "outline: surface in a, background in b",
       "outline: background in a, surface in b",
       "outline: nearer surface in a, the one behind in b",
@@ -73,12 +78,10 @@ std::string_view name(Detail d) {
 
 std::string_view key(Detail d) {
   constexpr std::string_view keys[kDetailCount] = {
-      "both_background",   "same_triangle",   "shared_edge",
-      "shared_vertex",     "nearby_triangle", "crossing",
-      "silhouette_a",      "silhouette_b",    "silhouette_over_a",
-      "silhouette_over_b", "shading_tie",     "other_object",
-      "other_triangle",    "depth",           "coverage_a",
-      "coverage_b",        "crack_a",         "crack_b"};
+      "both_background",   "same_triangle", "shared_edge",  "shared_vertex",  "nearby_triangle",
+      "crossing",          "coplanar",      "silhouette_a", "silhouette_b",   "silhouette_over_a",
+      "silhouette_over_b", "shading_tie",   "other_object", "other_triangle", "depth",
+      "coverage_a",        "coverage_b",    "crack_a",      "crack_b"};
   return keys[std::size_t(d)];
 }
 
@@ -277,22 +280,25 @@ class Classifier {
       return over;
     }
     if (equal && sa.object == sb.object) {
+      // Three corners in common is the same triangle twice (a duplicated face, or one with
+      // its winding reversed): not an edge but a whole coincident surface, the rule below.
       const SharedCorners s = g_->shared_corners(sa.object, sa.prim, sb.prim);
-      if (s.count > 0) {
+      if (s.count > 0 && s.count < 3) {
         const double d =
-            s.count >= 3
-                ? 0.0
-                : distance_to_boundary(centre(x, y), g_->shared_feature(sa.object, sa.prim, s));
+            distance_to_boundary(centre(x, y), g_->shared_feature(sa.object, sa.prim, s));
         distance = float(d);
         if (d <= tol_.edge_tie_px) return s.count >= 2 ? Detail::SharedEdge : Detail::SharedVertex;
       }
     }
     if (equal) {
-      // Two surfaces at equal depth that both cover the pixel centre: they cross here.
+      // Two surfaces at equal depth that both cover the pixel centre: on one plane they
+      // coincide (over an area), else they cross here (along a curve).
       double da = 0.0, db = 0.0;
       if (covers(x, y, sa, da) && covers(x, y, sb, db)) {
         distance = float(std::max(da, db));
-        return Detail::Crossing;
+        return g_->coplanar(sa.object, sa.prim, sb.object, sb.prim, tol_.coplanar_rel)
+                   ? Detail::Coplanar
+                   : Detail::Crossing;
       }
     }
     // The nearer surface's outline passes through the pixel centre: the image without it

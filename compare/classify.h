@@ -7,6 +7,11 @@
 //                   depth, with the pixel centre on (within a tolerance of) what they share
 //   crossing tie    two surfaces that cross at this pixel: both cover the pixel centre and
 //                   their depths are equal (the curve where interpenetrating surfaces meet)
+//   coplanar tie    two triangles on one plane (within Tolerances::coplanar_rel) that both
+//                   cover the pixel centre at equal depth: coincident or overlapping surfaces
+//                   (a duplicated face, a face and its reversed copy, two quads on one plane),
+//                   where which one each renderer reports is a coin flip over a whole area.
+//                   Scene-checked only; the gate passes them when their colours agree
 //   silhouette tie  the outline of the nearer surface passes through the pixel centre (within
 //                   a tolerance of an outline edge of the hit triangle, or of the near or far
 //                   plane that cuts it): one image has that surface, the other what lies
@@ -40,11 +45,12 @@ enum class PixelClass : std::uint8_t {
   Agree,
   EdgeTie,
   CrossingTie,
+  CoplanarTie,
   SilhouetteTie,
   ShadingTie,
   Mismatch
 };
-inline constexpr int kClassCount = 6;
+inline constexpr int kClassCount = 7;
 
 // The class and why: one value per pixel.
 enum class Detail : std::uint8_t {
@@ -54,6 +60,7 @@ enum class Detail : std::uint8_t {
   SharedVertex,     // edge tie: they share one vertex
   NearbyTriangle,   // edge tie without a scene: each image shows the other's triangle within 1 px
   Crossing,         // crossing tie: two surfaces, both over the pixel centre, at equal depth
+  Coplanar,         // coplanar tie: two triangles on one plane, both over the pixel centre
   SilhouetteA,      // silhouette tie: a surface in a, background in b
   SilhouetteB,      // silhouette tie: background in a, a surface in b
   SilhouetteOverA,  // silhouette tie: a has the nearer surface, b the one behind it
@@ -67,7 +74,7 @@ enum class Detail : std::uint8_t {
   CrackInA,         // mismatch: a sees past b's surface through an edge inside it (not watertight)
   CrackInB,         // mismatch: b sees past a's surface through an edge inside it
 };
-inline constexpr int kDetailCount = 18;
+inline constexpr int kDetailCount = 19;
 
 PixelClass class_of(Detail d);
 std::string_view name(PixelClass c);  // "agree", "edge tie", ...

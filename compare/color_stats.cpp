@@ -30,8 +30,8 @@ bool finite(vec4 c) {
 }  // namespace
 
 ColorDifference color_difference(const Framebuffer& a, const Framebuffer& b,
-                                 const Classification& classes, const Tolerances& tol,
-                                 int threads) {
+                                 const Classification& classes, const Tolerances& tol, int threads,
+                                 Detail compared) {
   const int w = a.width, h = a.height;
   ColorDifference out;
   ColorStats& s = out.stats;
@@ -48,7 +48,7 @@ ColorDifference color_difference(const Framebuffer& a, const Framebuffer& b,
     const std::size_t begin = row * std::size_t(w);
     for (int x = 0; x < w; ++x) {
       const std::size_t i = begin + std::size_t(x);
-      const bool agree = classes.detail[i] == Detail::SameTriangle;
+      const bool agree = classes.detail[i] == compared;
       px[i] = agree ? b.color[i] : a.color[i];
       if (!agree) continue;
       ++pixels;

@@ -45,10 +45,13 @@ struct ColorDifference {
   OIIO::ImageBuf per_pixel;
 };
 
-// The statistics (the gate's numbers).
+// The statistics (the gate's numbers). `compared`: the pixels measured, the agreeing ones
+// (SameTriangle) by default; Detail::Coplanar for the coplanar ties' own colour check (there
+// each renderer shaded its own one of two coincident triangles, so only the colours can say
+// whether the choice mattered).
 ColorDifference color_difference(const Framebuffer& a, const Framebuffer& b,
                                  const Classification& classes, const Tolerances& tol,
-                                 int threads = 0);
+                                 int threads = 0, Detail compared = Detail::SameTriangle);
 // Fills diff.per_pixel.
 void add_per_pixel(ColorDifference& diff, const Framebuffer& a, int threads = 0);
 

@@ -159,7 +159,13 @@ CompareResult run_compare(const CompareInput& in, const Tolerances& tol) {
                           tol) > 0)
       r.color = color_difference(*in.a.fb, *in.b.fb, r.classes, tol, in.threads);
   }
+  if (r.classes.count(PixelClass::CoplanarTie) > 0)
+    r.coplanar_color =
+        color_difference(*in.a.fb, *in.b.fb, r.classes, tol, in.threads, Detail::Coplanar).stats;
   r.color_ms = ms_since(t0);
+  if (in.geometry)
+    r.depth_precision =
+        depth_precision(*in.a.fb, *in.b.fb, r.classes, in.geometry->camera, tol, in.threads);
 
   // For the report: the per-pixel colour difference and the worst pixels.
   t0 = std::chrono::steady_clock::now();
@@ -184,6 +190,14 @@ CompareResult run_compare(const CompareInput& in, const Tolerances& tol) {
                                     tol.max_edge_tie_fraction, tol));
   r.checks.push_back(fraction_check("crossing ties", c.count(PixelClass::CrossingTie), c.covered,
                                     tol.max_crossing_tie_fraction, tol));
+  // Coplanar ties are not counted against a fraction (a coincident face is a whole area of
+  // them): which triangle each renderer reports may differ, what it looks like may not.
+  const ColorStats& cs = r.coplanar_color;
+  r.checks.push_back({"coplanar tie colours",
+                      fmt::format("<= {:.4g} ({:g}/255) per channel on coplanar ties",
+                                  tol.max_color_diff, tol.max_color_diff * 255.0f),
+                      cs.max, tol.max_color_diff,
+                      cs.max <= tol.max_color_diff && cs.nonfinite == 0});
   r.checks.push_back(fraction_check("silhouette ties", c.count(PixelClass::SilhouetteTie),
                                     c.covered, tol.max_silhouette_tie_fraction, tol));
   r.checks.push_back(fraction_check("shading ties", c.count(PixelClass::ShadingTie), c.covered,

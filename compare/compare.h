@@ -16,6 +16,7 @@
 #include "common/hit.h"
 #include "compare/classify.h"
 #include "compare/color_stats.h"
+#include "compare/depth_precision.h"
 #include "compare/mutations.h"
 #include "compare/terms.h"
 #include "compare/tolerances.h"
@@ -77,7 +78,12 @@ struct MutationOutcome {
 struct CompareResult {
   Classification classes;
   ColorDifference color;
+  // The colours on the coplanar ties (two coincident triangles, each renderer shading its
+  // own): the gate passes those ties only when these are within the colour bound.
+  ColorStats coplanar_color;
   std::optional<TermDifference> terms;  // scene mode only
+  // Whether a z-buffer could separate the depths seen (with a camera: scene mode, --scene).
+  std::optional<DepthPrecision> depth_precision;
   std::vector<Check> checks;
   bool agree = false;  // every check passes
   std::vector<WorstPixel> worst;

@@ -206,14 +206,24 @@ unsigned SceneGeometry::outline_edges(int object, int prim) const {
   const ShadedObject& o = frame_->objects[std::size_t(object)];
   const uvec3& tri = o.indices(std::size_t(prim));
   const bool facing = o.triangles[std::size_t(prim)].front_facing;
+  // A triangle's welded corners, sorted: two triangles with the same are one face twice.
+  auto corners = [&](std::size_t t) {
+    const uvec3& c = o.indices(t);
+    std::array<std::uint32_t, 3> w{index.weld[c[0]], index.weld[c[1]], index.weld[c[2]]};
+    std::sort(w.begin(), w.end());
+    return w;
+  };
+  const auto own = corners(std::size_t(prim));
   unsigned mask = (1u << kNearPlane) | (1u << kFarPlane);
   for (int k = 0; k < 3; ++k) {
     const std::uint64_t key = edge_key(index.weld[tri[k]], index.weld[tri[(k + 1) % 3]]);
     auto it = std::lower_bound(index.edges.begin(), index.edges.end(),
                                std::make_pair(key, std::uint32_t(0)));
     bool interior = false;
+    // A duplicate of this face (same corners) does not continue the surface past the edge.
     for (; it != index.edges.end() && it->first == key; ++it)
-      if (it->second != std::uint32_t(prim) && o.triangles[it->second].front_facing == facing)
+      if (it->second != std::uint32_t(prim) && o.triangles[it->second].front_facing == facing &&
+          corners(it->second) != own)
         interior = true;
     if (!interior) mask |= 1u << unsigned(k);
   }
@@ -291,6 +301,31 @@ double SceneGeometry::depth_gradient(int object, int prim, dvec2 p) const {
   const double gy = std::fabs(depth(p + dvec2(0.0, 0.5)) - depth(p - dvec2(0.0, 0.5)));
   const double g = std::max(gx, gy);
   return std::isfinite(g) ? g : kFar;
+}
+
+bool SceneGeometry::coplanar(int object_a, int prim_a, int object_b, int prim_b, double rel) const {
+  using Corners = std::array<glm::dvec3, 3>;
+  auto corners = [&](int object, int prim) {
+    const ShadedObject& o = frame_->objects[std::size_t(object)];
+    const uvec3& tri = o.indices(std::size_t(prim));
+    return Corners{glm::dvec3(o.varyings[tri[0]].p_eye), glm::dvec3(o.varyings[tri[1]].p_eye),
+                   glm::dvec3(o.varyings[tri[2]].p_eye)};
+  };
+  const Corners a = corners(object_a, prim_a), b = corners(object_b, prim_b);
+  double scale = 0.0;
+  for (const Corners* t : {&a, &b})
+    for (const glm::dvec3& p : *t) scale = std::max(scale, glm::length(p));
+  const double eps = rel * scale;
+  // Whether q's corners lie within eps of t's plane.
+  auto on_plane = [eps](const Corners& t, const Corners& q) {
+    const glm::dvec3 n = glm::cross(t[1] - t[0], t[2] - t[0]);
+    const double len = glm::length(n);
+    if (!(len > 0.0)) return false;
+    for (const glm::dvec3& p : q)
+      if (!(std::fabs(glm::dot(n, p - t[0])) <= eps * len)) return false;
+    return true;
+  };
+  return on_plane(a, b) && on_plane(b, a);
 }
 
 ImagePolygon SceneGeometry::shared_feature(int object, int prim, const SharedCorners& s) const {

@@ -78,11 +78,17 @@ class SceneGeometry {
   // triangle of the mesh shares (by position) with the same facing. Across an edge shared
   // with a triangle of the same facing the surface goes on (an interior edge); across one
   // shared with a triangle of the other facing it folds away (the silhouette of a closed mesh).
+  // A duplicate of the triangle (the same corners) counts as no neighbour.
   unsigned outline_edges(int object, int prim) const;
   // How fast eye depth changes across the image on the triangle's plane at p_image: the
   // larger of |d(p + e/2) - d(p - e/2)| for e one pixel along x and along y (scene units per
   // pixel); infinite for a plane seen edge-on.
   double depth_gradient(int object, int prim, dvec2 p_image) const;
+  // Whether two triangles (of any objects) lie in one plane: each one's corners within
+  // `rel` times the largest corner's distance from the eye of the other's plane, in eye
+  // space (the vertex stage's v_e, float: their rounding grows with that distance). False
+  // for a degenerate triangle, which has no plane.
+  bool coplanar(int object_a, int prim_a, int object_b, int prim_b, double rel) const;
   // The corners of triangle `prim` listed in `shared`, clipped and projected: a segment for a
   // shared edge, a point for a shared vertex (empty when clipped away).
   ImagePolygon shared_feature(int object, int prim, const SharedCorners& shared) const;

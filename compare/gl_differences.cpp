@@ -31,7 +31,8 @@ std::vector<KnownDifference> gl_known_differences(const CompareResult& strict, C
   const std::size_t snapped = sm > gm ? sm - gm : 0;
   auto ties = [](const Classification& c) {
     return c.count(PixelClass::EdgeTie) + c.count(PixelClass::CrossingTie) +
-           c.count(PixelClass::SilhouetteTie) + c.count(PixelClass::ShadingTie);
+           c.count(PixelClass::CoplanarTie) + c.count(PixelClass::SilhouetteTie) +
+           c.count(PixelClass::ShadingTie);
   };
   const std::size_t strict_ties = ties(strict.classes), gl_ties = ties(gl.classes);
   out.push_back(

@@ -95,13 +95,16 @@ struct Tick {
 // A colour bar: the map's gradient left (0) to right (1), ticks and their labels below,
 // markers (e.g. a tolerance) as white lines across it with labels above the bar.
 ImageBuf color_bar(int width, std::string_view map, const std::vector<Tick>& ticks,
-                   const std::vector<Tick>& markers, int f) {
+                   const std::vector<Tick>& markers, int f, bool reversed = false) {
   const int m = f / 2, bar_h = f, tick_h = f / 3;
   const int marker_h = markers.empty() ? 0 : f + f / 4;
   const int bw = std::max(16, width - 2 * m);
   ImageBuf band = canvas(width, m + marker_h + bar_h + tick_h + f + m, kPanel);
   const int y_bar = m + marker_h;
-  const ImageBuf ramp = IBA::fill({0.0f}, {1.0f}, {0.0f}, {1.0f}, ROI(0, bw, 0, bar_h, 0, 1, 0, 1));
+  // Reversed: the map's top (1) on the left; the ticks are positions along the bar either way.
+  const float left = reversed ? 1.0f : 0.0f, right = 1.0f - left;
+  const ImageBuf ramp =
+      IBA::fill({left}, {right}, {left}, {right}, ROI(0, bw, 0, bar_h, 0, 1, 0, 1));
   paste(band, m, y_bar, IBA::color_map(ramp, 0, map));
   for (const Tick& t : ticks) {
     const int x = m + int(std::lround(t.at * float(bw - 1)));
@@ -160,6 +163,8 @@ vec3 detail_color(Detail d) {
       return {1.0f, 0.7f, 0.3f};  // light orange
     case Detail::Crossing:
       return {1.0f, 0.55f, 0.85f};  // pink
+    case Detail::Coplanar:
+      return {0.0f, 0.6f, 0.55f};  // teal
     case Detail::SilhouetteA:
       return {0.0f, 0.85f, 1.0f};  // cyan
     case Detail::SilhouetteB:
@@ -384,6 +389,81 @@ ImageBuf depth_difference_map(const Classification& classes, const Tolerances& t
       width, "turbo", ticks,
       {{depth_position(tol.depth_rel), fmt::format("tolerance {:.0e}", tol.depth_rel)}}, f);
   return stack({&layer, &title, &bar});
+}
+
+namespace {
+
+// The eye-depth map's colours: bright (the map's top) near, dark far, so that the nearest
+// surface stands out, as in the rasterizer's --steps depth frames.
+constexpr std::string_view kDepthMap = "viridis";
+
+}  // namespace
+
+DepthRange visible_depths(const std::vector<const Framebuffer*>& images) {
+  DepthRange r;
+  bool any = false;
+  for (const Framebuffer* fb : images) {
+    for (std::size_t i = 0; i < fb->pixel_count(); ++i) {
+      const float z = fb->z[i];
+      if (fb->object_id[i] < 0 || !std::isfinite(z)) continue;
+      r.lo = any ? std::min(r.lo, double(z)) : double(z);
+      r.hi = any ? std::max(r.hi, double(z)) : double(z);
+      any = true;
+    }
+  }
+  r.empty = !any;
+  return r;
+}
+
+ImageBuf eye_depth_layer(const Framebuffer& fb, const DepthRange& range) {
+  // Positions 1 (near, bright) .. 0 (far) over the visible range; a range of one depth
+  // (a plane facing the eye) is drawn bright.
+  const double span = range.hi - range.lo;
+  ImageBuf pos(OIIO::ImageSpec(fb.width, fb.height, 1, OIIO::TypeDesc::FLOAT));
+  auto* p = static_cast<float*>(pos.localpixels());
+  for (std::size_t i = 0; i < fb.pixel_count(); ++i) {
+    const bool surface = fb.object_id[i] >= 0 && std::isfinite(fb.z[i]);
+    p[i] = !surface     ? 0.0f
+           : span > 0.0 ? float(std::clamp((range.hi - double(fb.z[i])) / span, 0.0, 1.0))
+                        : 1.0f;
+  }
+  ImageBuf rgb = IBA::color_map(pos, 0, kDepthMap);
+  auto* c = static_cast<float*>(rgb.localpixels());
+  for (std::size_t i = 0; i < fb.pixel_count(); ++i) {
+    if (fb.object_id[i] >= 0 && std::isfinite(fb.z[i])) continue;
+    c[3 * i] = kBackgroundGrey.x;
+    c[3 * i + 1] = kBackgroundGrey.y;
+    c[3 * i + 2] = kBackgroundGrey.z;
+  }
+  return rgb;
+}
+
+ImageBuf eye_depth_map(const std::vector<const Framebuffer*>& images,
+                       const std::vector<std::string>& labels, int f) {
+  const DepthRange range = visible_depths(images);
+  std::vector<ImageBuf> layers;
+  for (const Framebuffer* fb : images) layers.push_back(eye_depth_layer(*fb, range));
+  const ImageBuf row = side_by_side(layers, labels, f);
+  const std::vector<std::string> lines{
+      range.empty ? std::string("eye depth: no surface in either image")
+                  : fmt::format("eye depth (scene units), on one scale over the depths visible: "
+                                "{:.6g} .. {:.6g}",
+                                range.lo, range.hi),
+      "bright: near, dark: far; grey: background (nothing drawn)"};
+  const int width = std::max(row.spec().width, lines_width(lines, f));
+  const ImageBuf title = text_band(lines, width, f);
+  // Near on the left, as the bright end of the map.
+  std::vector<Tick> ticks;
+  const int n = range.empty || range.hi <= range.lo ? 1 : 5;
+  for (int k = 0; k < n; ++k) {
+    const float at = n == 1 ? 0.0f : float(k) / float(n - 1);
+    const double d = range.lo + double(at) * (range.hi - range.lo);
+    ticks.push_back({at, range.empty ? std::string("-") : fmt::format("{:.4g}", d)});
+  }
+  ticks.front().label += " (near)";
+  if (n > 1) ticks.back().label += " (far)";
+  const ImageBuf bar = color_bar(width, kDepthMap, ticks, {}, f, true);
+  return stack({&row, &title, &bar});
 }
 
 ImageBuf terms_grid(const TermDifference& terms, const Classification& classes,

@@ -5,6 +5,8 @@
 //
 //   renders.png     a | b side by side, labelled
 //   classes.png     the classes colour-coded over a dimmed render of a, with a legend
+//   depth.png       a's and b's eye depth on one scale over the visible depths, with a colour
+//                   bar in eye depth
 //   depth_diff.png  |d_a - d_b| / max(d_a, d_b), log scale, with a colour bar
 //   color_diff.png  max over R, G, B of |a - b| on agreeing pixels, with a colour bar and scale
 //   terms.png       the same, split per lighting term and per light (scene mode)
@@ -70,6 +72,19 @@ OIIO::ImageBuf color_difference_map(const ColorDifference& diff, const Classific
 OIIO::ImageBuf depth_layer(const Classification& classes);
 OIIO::ImageBuf depth_difference_map(const Classification& classes, const Tolerances& tol,
                                     int font_size);
+// The eye depths visible in the images (covered pixels): the range the depth map spreads
+// its colours over, so that what is seen is not crowded into one end of the scale.
+struct DepthRange {
+  double lo = 0.0, hi = 0.0;
+  bool empty = true;
+};
+DepthRange visible_depths(const std::vector<const Framebuffer*>& images);
+// One image's eye depth through the colour map over `range` (bright near, dark far), the
+// background grey.
+OIIO::ImageBuf eye_depth_layer(const Framebuffer& fb, const DepthRange& range);
+// Each image's eye depth side by side on one scale, with a colour bar labelled in eye depth.
+OIIO::ImageBuf eye_depth_map(const std::vector<const Framebuffer*>& images,
+                             const std::vector<std::string>& labels, int font_size);
 // Every term's map in a grid, on one scale, with one colour bar.
 OIIO::ImageBuf terms_grid(const TermDifference& terms, const Classification& classes,
                           const HeatScale& scale, const Tolerances& tol, int font_size);

@@ -92,7 +92,21 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 std::string verdict_words(const CompareResult& r) {
-  return r.agree ? "AGREE: every check within its tolerance" : "DISAGREE";
+  if (r.agree) return "AGREE: every check within its tolerance";
+  if (r.depth_precision && r.depth_precision->limits())
+    return "DISAGREE: " + describe(*r.depth_precision);
+  return "DISAGREE";
+}
+
+json color_stats_json(const ColorStats& s) {
+  return {{"pixels", s.pixels},
+          {"max", s.max},
+          {"max_8bit_levels", s.max * 255.0},
+          {"max_at", {s.max_at.x, s.max_at.y}},
+          {"rms", s.rms},
+          {"psnr_db", finite_or_null(s.psnr_db)},
+          {"over_bound", s.over_bound},
+          {"nonfinite", s.nonfinite}};
 }
 
 std::string pixel_summary(const CompareInput& in, const Framebuffer& fb, ivec2 p) {
@@ -183,15 +197,9 @@ json report_json(const CompareInput& in, const CompareResult& r, const Tolerance
              {{"max_rel_same_triangle", c.max_depth_rel_agree},
               {"max_tolerance_used", c.max_depth_usage}}},
             {"tie_distance_max_px", c.max_tie_distance_px},
-            {"color",
-             {{"pixels", s.pixels},
-              {"max", s.max},
-              {"max_8bit_levels", s.max * 255.0},
-              {"max_at", {s.max_at.x, s.max_at.y}},
-              {"rms", s.rms},
-              {"psnr_db", finite_or_null(s.psnr_db)},
-              {"over_bound", s.over_bound},
-              {"nonfinite", s.nonfinite}}},
+            {"color", color_stats_json(s)},
+            {"coplanar_color", color_stats_json(r.coplanar_color)},
+            {"depth_precision", r.depth_precision ? to_json(*r.depth_precision) : json(nullptr)},
             {"terms", terms},
             {"checks", checks},
             {"worst_pixels", worst},
@@ -312,7 +320,9 @@ pre{background:#eee;padding:.4em .6em;overflow-x:auto;margin:.2em 0}
   for (int k = 0; k < kDetailCount; ++k) {
     const Detail d = Detail(k);
     if (c.geometry_checked && d == Detail::NearbyTriangle) continue;
-    if (!c.geometry_checked && (d == Detail::SharedEdge || d == Detail::SharedVertex)) continue;
+    if (!c.geometry_checked &&
+        (d == Detail::SharedEdge || d == Detail::SharedVertex || d == Detail::Coplanar))
+      continue;
     h += fmt::format(
         "<tr><td><span class=\"sw\" style=\"background:{}\"></span></td><td>{}</td><td>{}</td>"
         "<td class=\"n\">{}</td><td class=\"n\">{}</td></tr>\n",
@@ -337,6 +347,14 @@ pre{background:#eee;padding:.4em .6em;overflow-x:auto;margin:.2em 0}
       std::isfinite(s.psnr_db) ? fmt::format("{:.2f} dB", s.psnr_db) : "infinite (identical)");
   row("pixels over the bound", fmt::format("{} (bound {:.4g})", s.over_bound, tol.max_color_diff));
   h += "</table>\n";
+  if (c.count(PixelClass::CoplanarTie) > 0) {
+    const ColorStats& cs = r.coplanar_color;
+    h += fmt::format(
+        "<p class=\"note\">Coplanar ties ({} pixels): two coincident triangles, each renderer "
+        "shading the one it found. They pass the gate only if their colours agree within the "
+        "bound: max |a - b| {:.4g} = {:.4g} 8-bit levels at ({}, {}), RMS {:.4g}.</p>\n",
+        cs.pixels, cs.max, cs.max * 255.0, cs.max_at.x, cs.max_at.y, cs.rms);
+  }
   if (r.terms) {
     h += "<table><tr><th>term</th><th>max |a - b|</th><th>RMS</th></tr>\n";
     for (std::size_t t = 0; t < r.terms->names.size(); ++t)
@@ -347,6 +365,29 @@ pre{background:#eee;padding:.4em .6em;overflow-x:auto;margin:.2em 0}
   } else {
     h += "<p class=\"note\">Per-term maps need each hit's barycentrics, which AOV files do not "
          "store: run <code>rayster compare SCENE</code> (scene mode) for them.</p>\n";
+  }
+
+  if (r.depth_precision) {
+    const DepthPrecision& p = *r.depth_precision;
+    const auto pct = [&](std::size_t n) { return percent(n, p.covered); };
+    h += "<h2>Depth precision</h2>\n";
+    h += fmt::format("<p class=\"{}\">{}</p>\n", p.limits() ? "fail" : "note",
+                     html_escape(describe(p)));
+    h += "<table>\n";
+    row("near, far, far/near", fmt::format("{:g}, {:g}, {:.3g}", p.near, p.far, p.ratio));
+    row("visible eye depths", fmt::format("{:.6g} .. {:.6g}", p.nearest, p.farthest));
+    row("window depth rounds to 1 (the cleared far value)",
+        fmt::format("{} of {} covered pixels ({})", p.at_far, p.covered, pct(p.at_far)));
+    row("two surfaces on one window depth", fmt::format("{} pixels ({})", p.merged, pct(p.merged)));
+    row("mismatches explained", fmt::format("{} of {}", p.explained, p.mismatches));
+    row("one float step of window depth at the farthest depth",
+        std::isfinite(p.step_rel_at_farthest)
+            ? fmt::format("{:.3g} of the depth", p.step_rel_at_farthest)
+            : std::string("none left (window depth is 1)"));
+    h += "</table>\n<p class=\"note\">The rasterizer keeps window depth z_w = (z_ndc + 1) / 2 "
+         "as a float; for a perspective projection it is about 1 - near / d far from the eye, so "
+         "a large far/near ratio crowds every distant depth into the last float values below 1 "
+         "(lecture 04). The ray caster compares eye depths and has no such limit.</p>\n";
   }
 
   // Images.
@@ -364,6 +405,11 @@ pre{background:#eee;padding:.4em .6em;overflow-x:auto;margin:.2em 0}
          "every other pixel is painted in its class's colour (legend below the image and in the "
          "table above). Ties are expected only along shared edges and outlines, as single pixels; "
          "any mismatch colour fails the gate.");
+  figure("depth.png",
+         "Eye depth of a (left) and b (right) on one scale, spread over the depths visible in "
+         "either image (the colour bar gives them in scene units): bright is near, dark far, "
+         "grey background. Where one image has a surface and the other none, or another "
+         "surface, the two panels differ.");
   figure(
       "depth_diff.png",
       "Relative eye-depth difference where both images have a surface, on a log scale from "
@@ -435,6 +481,12 @@ void write_images(const CompareInput& in, const CompareResult& r, const fs::path
     images.run([&] { write_png(*in.a.fb, path("a.png"), true); });
     images.run([&] { write_png(*in.b.fb, path("b.png"), true); });
     images.run([&] { write_map(depth_difference_map(r.classes, tol, f), path("depth_diff.png")); });
+    images.run([&] {
+      write_map(
+          eye_depth_map({in.a.fb, in.b.fb},
+                        {fmt::format("a: {}", in.a.label), fmt::format("b: {}", in.b.label)}, f),
+          path("depth.png"));
+    });
     images.run([&] {
       write_map(color_difference_map(r.color, r.classes, scale, tol, f), path("color_diff.png"));
     });
@@ -514,6 +566,12 @@ std::string summary_text(const CompareInput& in, const CompareResult& r,
       "  colour difference on agreeing pixels: max {:.3g} ({:.3g}/255), RMS {:.3g}, PSNR {}\n",
       s.max, s.max * 255.0, s.rms,
       std::isfinite(s.psnr_db) ? fmt::format("{:.1f} dB", s.psnr_db) : "inf");
+  if (c.count(PixelClass::CoplanarTie) > 0)
+    t += fmt::format("  colour on coplanar ties: max {:.3g} ({:.3g}/255)\n", r.coplanar_color.max,
+                     r.coplanar_color.max * 255.0);
+  if (r.depth_precision && (r.depth_precision->at_far > 0 || r.depth_precision->merged > 0) &&
+      !r.depth_precision->limits())
+    t += fmt::format("  depth precision: {}\n", describe(*r.depth_precision));
   for (const KnownDifference& k : in.known)
     t += fmt::format("  by design: {} ({} pixels): {}\n", k.key, k.pixels, k.what);
   t += fmt::format("  verdict: {}\n", verdict_words(r));

@@ -2,7 +2,8 @@
 //
 //   a.png, b.png       the two renders (8-bit, as the renderers write them)
 //   renders.png        both side by side           classes.png     the classes, with a legend
-//   depth_diff.png     the eye-depth difference     color_diff.png  the colour difference
+//   depth.png          both eye depths, one scale   depth_diff.png  the eye-depth difference
+//   color_diff.png     the colour difference
 //   terms.png          the colour difference per lighting term and light (scene mode)
 //   crops/worst-N.png  the worst pixels, enlarged
 //   report.json        every number (counts per class, colour statistics, per-term maxima,

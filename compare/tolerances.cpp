@@ -11,6 +11,8 @@ nlohmann::json to_json(const Tolerances& t) {
           {"edge_tie_px", t.edge_tie_px},
           {"silhouette_px", t.silhouette_px},
           {"shading_tie_px", t.shading_tie_px},
+          {"coplanar_rel", t.coplanar_rel},
+          {"window_depth_steps", t.window_depth_steps},
           {"position_rel", t.position_rel},
           {"max_mismatches", t.max_mismatches},
           {"min_ties", t.min_ties},
@@ -37,6 +39,10 @@ std::string to_string(const Tolerances& t) {
        "silhouette/crossing tie: this close to the triangle's boundary (pixels)");
   line("shading_tie_px", fmt::format("{:g}", t.shading_tie_px),
        "shading tie: both hits the same point within this (pixels)");
+  line("coplanar_rel", fmt::format("{:g}", t.coplanar_rel),
+       "coplanar tie: corners this close to the other's plane (fraction of distance from eye)");
+  line("window_depth_steps", fmt::format("{}", t.window_depth_steps),
+       "depth precision: window depths this many floats apart cannot be ordered");
   line("position_rel", fmt::format("{:g}", t.position_rel),
        "split vertices: same point within this fraction of the mesh size");
   line("max_mismatches", fmt::format("{}", t.max_mismatches), "gate: mismatch pixels allowed");

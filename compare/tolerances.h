@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -37,6 +38,16 @@ struct Tolerances {
   // pixels (their barycentrics projected with the common camera) and yet their colours are
   // apart: the point lies on a discontinuity of the shading.
   double shading_tie_px = 1e-3;
+  // Coplanar tie: two triangles lie in one plane when each one's corners are within
+  // coplanar_rel times the largest corner's distance from the eye of the other's plane (eye
+  // space; float vertices of different objects, transformed by different model matrices,
+  // round relative to that distance).
+  double coplanar_rel = 1e-5;
+  // Depth precision (a diagnosis, depth_precision.h): a z-buffer cannot order two window
+  // depths this many floats apart or fewer, nor keep one this close to 1.0 (the cleared far
+  // value) from 1.0: each vertex's window depth is rounded to float (half a step), the
+  // interpolated value rounded again.
+  std::int64_t window_depth_steps = 2;
   // Split vertices (seams): two vertices of one mesh are the same point when their
   // object-space positions differ by at most position_rel times the mesh's bounding-box
   // diagonal.

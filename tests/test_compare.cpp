@@ -14,6 +14,7 @@
 #include "compare/classify.h"
 #include "compare/color_stats.h"
 #include "compare/compare.h"
+#include "compare/depth_precision.h"
 #include "compare/geometry.h"
 #include "compare/mutations.h"
 #include "compare/shading_ties.h"
@@ -494,4 +495,188 @@ TEST_CASE("a colour jump at one and the same point is a shading tie, at two poin
   CHECK_FALSE(r.agree);
   REQUIRE(r.terms);                   // the hits give the per-term maps too
   CHECK(r.terms->names.size() == 2);  // emission and global ambient: the scene has no lights
+}
+
+namespace {
+
+// The test scene with coincident surfaces added (docs/compare.md, "Classes", coplanar ties):
+//   object 0 "quad" gains T3, the same triangle as T0 (a duplicated face), and T4, T0 with
+//     its winding reversed;
+//   object 3 "twin", a separate object whose one triangle is T0 again (two objects on one plane);
+//   object 4 "lifted", T0 a hundredth of a unit nearer the eye: parallel, not coplanar.
+Scene coplanar_scene() {
+  Scene s = test_scene();
+  Object& quad = s.objects[0];
+  quad.mesh.triangles.push_back(uvec3(0, 1, 2));
+  quad.mesh.triangles.push_back(uvec3(0, 2, 1));
+  const float z = -2.0f, e = 1.25f;
+  s.objects.push_back(
+      make_object("twin", {vec3(-e, -e, z), vec3(e, -e, z), vec3(-e, e, z)}, {uvec3(0, 1, 2)}));
+  const float zl = z + 0.01f;
+  s.objects.push_back(make_object("lifted", {vec3(-e, -e, zl), vec3(e, -e, zl), vec3(-e, e, zl)},
+                                  {uvec3(0, 1, 2)}));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("triangles on one plane are coplanar, whatever their object or winding", "[compare]") {
+  const Scene scene = coplanar_scene();
+  const Frame frame(scene, options());
+  const SceneGeometry g(frame, kTolerances.position_rel);
+  const double rel = kTolerances.coplanar_rel;
+  CHECK(g.coplanar(0, 0, 0, 3, rel));        // duplicated face
+  CHECK(g.coplanar(0, 0, 0, 4, rel));        // reversed winding
+  CHECK(g.coplanar(0, 0, 0, 1, rel));        // the other half of the quad (adjacent, same plane)
+  CHECK(g.coplanar(0, 0, 3, 0, rel));        // another object on the same plane
+  CHECK_FALSE(g.coplanar(0, 0, 4, 0, rel));  // 0.01 nearer: parallel planes
+  CHECK_FALSE(g.coplanar(0, 0, 2, 0, rel));  // the slope crosses the quad
+  // A duplicate of T0 does not make T0's outline edges inner edges (it does not continue the
+  // surface); the reversed copy, of the other facing, does not either.
+  const unsigned planes = (1u << kNearPlane) | (1u << kFarPlane);
+  CHECK(g.outline_edges(0, 0) == (planes | 0b101u));
+}
+
+TEST_CASE("coincident surfaces are coplanar ties, crossing ones still crossing ties", "[compare]") {
+  const Scene scene = coplanar_scene();
+  const Frame frame(scene, options());
+  const SceneGeometry g(frame, kTolerances.position_rel);
+  const Framebuffer a = framebuffer_of_truth();  // T0 below the diagonal
+  Framebuffer b = framebuffer_of_truth();
+  set(b, 2, 5, 0, 3, 2.0f);          // the duplicated face
+  set(b, 2, 4, 0, 4, 2.0f);          // the reversed copy
+  set(b, 3, 5, 3, 0, 2.0f);          // the twin object on the same plane
+  set(b, 1, 3, 3, 0, 2.0f);          // ... on T0's outline edge (x = 1.5): still coplanar
+  set(b, 4, 5, 2, 0, 2.0f);          // the slope where it crosses the quad: a crossing
+  set(b, 3, 6, 4, 0, 2.0f - 0.01f);  // the lifted copy, in front: not a tie
+  const Classification c = classify(a, b, &g, kTolerances, 1);
+  CHECK(at(c, 2, 5) == Detail::Coplanar);
+  CHECK(at(c, 2, 4) == Detail::Coplanar);
+  CHECK(at(c, 3, 5) == Detail::Coplanar);
+  CHECK(at(c, 1, 3) == Detail::Coplanar);
+  CHECK(at(c, 4, 5) == Detail::Crossing);
+  CHECK(at(c, 3, 6) == Detail::OtherObject);
+  CHECK(c.count(PixelClass::CoplanarTie) == 4);
+  CHECK(c.count(PixelClass::CrossingTie) == 1);
+  CHECK(c.count(PixelClass::EdgeTie) == 0);  // the duplicate is no longer an "edge tie"
+  CHECK(class_of(Detail::Coplanar) == PixelClass::CoplanarTie);
+  CHECK(key(PixelClass::CoplanarTie) == "coplanar_tie");
+  // Without a scene there is no plane to check: the image-based rules as before.
+  const Classification plain = classify(a, b, nullptr, kTolerances, 1);
+  CHECK(plain.count(PixelClass::CoplanarTie) == 0);
+}
+
+TEST_CASE("coplanar ties pass the gate when their colours agree, and fail it when they do not",
+          "[compare]") {
+  const Scene scene = coplanar_scene();
+  const Frame frame(scene, options());
+  const Framebuffer a = framebuffer_of_truth();
+  Framebuffer b = framebuffer_of_truth();
+  // A whole area of coincident surfaces: every pixel of T0 (below the diagonal) from the twin.
+  std::size_t twin = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x)
+      if (truth(x, y).object == 0 && truth(x, y).prim == 0 && y > x) {
+        set(b, x, y, 3, 0, 2.0f);
+        ++twin;
+      }
+  CompareInput in;
+  in.a.fb = &a;
+  in.b.fb = &b;
+  in.geometry = &frame;
+  in.threads = 1;
+  CompareResult r = run_compare(in);
+  CHECK(r.classes.count(Detail::Coplanar) == twin);
+  CHECK(twin > 10);  // far more than any tie fraction of 50 covered pixels allows
+  CHECK(r.agree);
+  CHECK(r.coplanar_color.pixels == twin);
+  CHECK(r.coplanar_color.max == 0.0);
+
+  // The twin in another colour (another material): which surface each renderer reports now
+  // shows, and the gate fails on that check alone.
+  b.color[b.index(2, 5)] = vec4(0.9f, 0.1f, 0.1f, 1.0f);
+  r = run_compare(in);
+  CHECK_FALSE(r.agree);
+  CHECK(r.coplanar_color.max == Approx(0.4).epsilon(1e-4));
+  CHECK(r.coplanar_color.max_at == ivec2(2, 5));
+  std::vector<std::string> failed;
+  for (const Check& k : r.checks)
+    if (!k.pass) failed.push_back(k.name);
+  CHECK(failed == std::vector<std::string>{"coplanar tie colours"});
+  CHECK(r.color.stats.max == 0.0);  // the agreeing pixels' colours are untouched
+}
+
+TEST_CASE("the depth-precision diagnosis: window depth rounding to the far value", "[compare]") {
+  Scene scene = test_scene();
+  {
+    const Frame frame(scene, options());
+    const Camera& camera = frame.camera;
+    CHECK(window_depth(camera, scene.camera.near) == Approx(0.0).margin(1e-6));
+    CHECK(window_depth(camera, scene.camera.far) == Approx(1.0));
+    CHECK(window_depth(camera, 2.0) < window_depth(camera, 3.0));
+  }
+  const Framebuffer a = framebuffer_of_truth();
+  const Framebuffer empty(kSize, kSize, vec3(0.0f));  // a rasterizer that drew nothing
+  CompareInput in;
+  in.a.fb = &a;
+  in.b.fb = &empty;
+  in.threads = 1;
+
+  // near 0.5, far 10: the depths are far apart in window depth; the coverage mismatches are
+  // not the z-buffer's doing.
+  {
+    const Frame frame(scene, options());
+    in.geometry = &frame;
+    const CompareResult r = run_compare(in);
+    REQUIRE(r.depth_precision);
+    CHECK(r.depth_precision->at_far == 0);
+    CHECK_FALSE(r.depth_precision->limits());
+    CHECK(r.depth_precision->ratio == Approx(20.0));
+  }
+  // near 1e-9, far 1e9: at depths 2 and 3, window depth is 1 - 5e-10 or so, 1.0 as a float:
+  // every covered pixel, and so every mismatch, is the z-buffer's precision.
+  scene.camera.near = 1e-9f;
+  scene.camera.far = 1e9f;
+  {
+    const Frame frame(scene, options());
+    CHECK(window_depth(frame.camera, 2.0) == 1.0f);
+    in.geometry = &frame;
+    const CompareResult r = run_compare(in);
+    REQUIRE(r.depth_precision);
+    const DepthPrecision& p = *r.depth_precision;
+    CHECK(p.covered == 50);
+    CHECK(p.at_far == 50);
+    CHECK(p.mismatches == r.classes.count(PixelClass::Mismatch));
+    CHECK(p.explained == p.mismatches);
+    CHECK(p.limits());
+    CHECK(p.ratio == Approx(1e18).epsilon(1e-6));
+    CHECK(describe(p).find("cannot separate") != std::string::npos);
+    CHECK_FALSE(r.agree);
+  }
+  // Two surfaces whose window depths are a float or two apart cannot be ordered by a
+  // z-buffer: a sees the quad (depth 2), b the wall behind it (depth 3), at near 5e-7, where
+  // z_w is about 1 - 2.5e-7 and 1 - 1.7e-7 (a float step below 1 is 6e-8).
+  scene.camera.near = 5e-7f;
+  scene.camera.far = 1e4f;
+  {
+    const Frame frame(scene, options());
+    const float z2 = window_depth(frame.camera, 2.0), z3 = window_depth(frame.camera, 3.0);
+    const auto up = [](float v, int n) {
+      for (int k = 0; k < n; ++k) v = std::nextafter(v, 2.0f);
+      return v;
+    };
+    REQUIRE(up(z3, 2) < 1.0f);  // more than two floats below 1: not "at the far value"
+    REQUIRE(z2 < z3);
+    REQUIRE(up(z2, 2) >= z3);  // within two floats of each other
+    Framebuffer b = framebuffer_of_truth();
+    set(b, 2, 4, 1, 0, 3.0f);  // b sees the wall through the quad
+    in.b.fb = &b;
+    in.geometry = &frame;
+    const CompareResult r = run_compare(in);
+    REQUIRE(r.depth_precision);
+    CHECK(r.classes.count(PixelClass::Mismatch) == 1);
+    CHECK(r.depth_precision->merged == 1);
+    CHECK(r.depth_precision->explained == 1);
+    CHECK(r.depth_precision->limits());
+  }
 }

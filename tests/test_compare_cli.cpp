@@ -29,6 +29,11 @@ std::string scene(const std::string& name) {
   return std::string(RAYSTER_SOURCE_DIR) + "/scenes/" + name;
 }
 
+// The coincident-surface and depth-precision scenes of tests/data/coplanar/.
+std::string coplanar(const std::string& name) {
+  return std::string(RAYSTER_SOURCE_DIR) + "/tests/data/coplanar/" + name;
+}
+
 }  // namespace
 
 TEST_CASE("compare: a scene rendered both ways agrees, with every map and report written",
@@ -41,8 +46,8 @@ TEST_CASE("compare: a scene rendered both ways agrees, with every map and report
   CHECK(run.out.find("verdict: AGREE") != std::string::npos);
   CHECK(run.out.find("report.html") != std::string::npos);
   for (const char* f :
-       {"a.png", "b.png", "renders.png", "classes.png", "depth_diff.png", "color_diff.png",
-        "terms.png", "raycast.exr", "raster.exr", "report.json", "report.html"})
+       {"a.png", "b.png", "renders.png", "classes.png", "depth.png", "depth_diff.png",
+        "color_diff.png", "terms.png", "raycast.exr", "raster.exr", "report.json", "report.html"})
     CHECK(fs::exists(dir / ("out/" + std::string(f))));
   const auto j = nlohmann::json::parse(read_text(dir / "out/report.json"));
   CHECK(j["verdict"] == "agree");
@@ -138,4 +143,99 @@ TEST_CASE("compare --list-mutations prints the catalogue", "[compare][cli]") {
   CHECK(r.exit_code == 0);
   for (const char* name : {"affine", "pixel-corner", "no-depth-test", "no-near-clip"})
     CHECK(r.out.find(name) != std::string::npos);
+}
+
+TEST_CASE("compare: coincident faces are coplanar ties and agree when they look the same",
+          "[compare][cli]") {
+  const TempDir dir;
+  for (const char* name : {"duplicate_face.json", "reversed_face.json", "overlapping_quads.json"}) {
+    for (const char* shading : {"phong", "gouraud"}) {
+      INFO(name << " " << shading);
+      const std::string out = dir / (std::string(name) + shading);
+      const Run run = compare(dir, coplanar(name) + " --shading " + shading + " --out " + out);
+      INFO(run.out << run.err);
+      CHECK(run.exit_code == 0);
+      CHECK(run.out.find("coplanar tie") != std::string::npos);
+      const auto j = nlohmann::json::parse(read_text(out + "/report.json"));
+      // Both renderers see the one plane, each reporting one of the coincident triangles:
+      // before this class, these pixels were edge ties (one object) or crossing ties (two)
+      // over a whole area, and the gate failed although the colours agree.
+      CHECK(j["classes"]["coplanar_tie"].get<int>() > 20);
+      CHECK(j["details"]["coplanar"] == j["classes"]["coplanar_tie"]);
+      CHECK(j["classes"]["edge_tie"].get<int>() <= 3);
+      CHECK(j["classes"]["crossing_tie"] == 0);
+      CHECK(j["classes"]["mismatch"] == 0);
+      CHECK(j["coplanar_color"]["max"].get<double>() <= 1.0 / 255.0);
+      CHECK(read_text(out + "/report.html").find("coincident surfaces") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("compare: coplanar ties whose colours differ fail the gate", "[compare][cli]") {
+  const TempDir dir;
+  {
+    INFO("two coplanar quads of different materials");
+    const Run run =
+        compare(dir, coplanar("overlapping_quads_materials.json") + " --out " + (dir / "mat"));
+    INFO(run.out << run.err);
+    CHECK(run.exit_code == 1);
+    CHECK(run.out.find("failed: coplanar tie colours") != std::string::npos);
+    const auto j = nlohmann::json::parse(read_text(dir / "mat/report.json"));
+    CHECK(j["classes"]["coplanar_tie"].get<int>() > 20);
+    CHECK(j["classes"]["mismatch"] == 0);
+    CHECK(j["coplanar_color"]["max"].get<double>() > 0.1);  // red against blue
+    bool failed = false;
+    for (const auto& check : j["checks"])
+      if (check["name"] == "coplanar tie colours") failed = !check["pass"].get<bool>();
+    CHECK(failed);
+  }
+  {
+    INFO("a face and its reversed copy under flat shading: the face normals point apart");
+    const Run run =
+        compare(dir, coplanar("reversed_face.json") + " --shading flat --out " + (dir / "flat"));
+    CHECK(run.exit_code == 1);
+    CHECK(run.out.find("failed: coplanar tie colours") != std::string::npos);
+  }
+}
+
+TEST_CASE("compare: interpenetrating surfaces are not coplanar ties", "[compare][cli]") {
+  const TempDir dir;
+  // Surfaces through each other at an angle meet along curves, not over areas: no pixel of
+  // theirs is on two coplanar triangles (test_compare.cpp checks a crossing tie pixel by pixel).
+  const Run run =
+      compare(dir, scene("interpenetrating.json") + " --size 160x120 --out " + (dir / "out"));
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 0);
+  const auto j = nlohmann::json::parse(read_text(dir / "out/report.json"));
+  CHECK(j["classes"]["coplanar_tie"] == 0);
+}
+
+TEST_CASE("compare: a depth buffer that cannot hold the depths is named in the verdict",
+          "[compare][cli]") {
+  const TempDir dir;
+  // near 1e-9, far 1e9: the rasterizer's window depth rounds to 1 everywhere and it draws
+  // nothing; the ray caster sees the sphere.
+  const Run run = compare(dir, coplanar("depth_precision.json") + " --out " + (dir / "out"));
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 1);
+  CHECK(run.out.find("verdict: DISAGREE: the z-buffer (float window depth) cannot separate") !=
+        std::string::npos);
+  CHECK(run.out.find("far/near = 1e+18") != std::string::npos);
+  CHECK(run.out.find("on 100% of the covered pixels") != std::string::npos);
+  const auto j = nlohmann::json::parse(read_text(dir / "out/report.json"));
+  const auto& p = j["depth_precision"];
+  CHECK(p["limits"] == true);
+  CHECK(p["far_near_ratio"].get<double>() == Approx(1e18).epsilon(1e-6));
+  CHECK(p["at_far_fraction"] == 1.0);
+  CHECK(p["mismatches_explained"] == j["classes"]["mismatch"]);
+  CHECK(j["classes"]["mismatch"].get<int>() > 100);
+  const std::string html = read_text(dir / "out/report.html");
+  CHECK(html.find("<h2>Depth precision</h2>") != std::string::npos);
+  CHECK(html.find("cannot separate") != std::string::npos);
+  // An ordinary scene: the diagnosis is there, and says nothing is wrong.
+  const Run ok = compare(dir, scene("seed_block.json") + " --size 64x48 --out " + (dir / "ok"));
+  CHECK(ok.exit_code == 0);
+  const auto k = nlohmann::json::parse(read_text(dir / "ok/report.json"));
+  CHECK(k["depth_precision"]["limits"] == false);
+  CHECK(k["depth_precision"]["at_far"] == 0);
 }
