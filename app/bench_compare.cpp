@@ -134,6 +134,9 @@ void run_bench_compare(const BenchCompareArgs& args) {
   });
   const Timing map_depth =
       measure(slow, [&] { (void)compare::depth_difference_map(classes, tol, f); });
+  const Timing map_eye_depth = measure(slow, [&] {
+    (void)compare::eye_depth_map({&pair.raycast, &pair.raster}, {"a", "b"}, f);
+  });
   const Timing map_color = measure(slow, [&] {
     (void)compare::color_difference_map(color, classes, compare::HeatScale{}, tol, f);
   });
@@ -178,7 +181,8 @@ void run_bench_compare(const BenchCompareArgs& args) {
   };
   if (args.json) {
     const Timing statistics = sum({stats, worst, terms});
-    const Timing maps = sum({map_renders, map_classes, map_depth, map_color, map_terms});
+    const Timing maps =
+        sum({map_renders, map_classes, map_depth, map_eye_depth, map_color, map_terms});
     const nlohmann::json doc = {
         {"benchmark", "compare"},
         {"scene", !args.generated.empty()   ? args.generated
@@ -206,13 +210,14 @@ void run_bench_compare(const BenchCompareArgs& args) {
           {"map_renders", timing_json(map_renders)},
           {"map_classes", timing_json(map_classes)},
           {"map_depth", timing_json(map_depth)},
+          {"map_eye_depth", timing_json(map_eye_depth)},
           {"map_color", timing_json(map_color)},
           {"map_terms", timing_json(map_terms)},
           {"read", timing_json(read)},
           {"write", timing_json(write)}}},
         {"note",
          "statistics = colour stats + per-pixel map and worst pixels + per-term re-shading; maps "
-         "= the five maps built in memory; write = write_report (maps, PNG encoding, reports)"}};
+         "= the six maps built in memory; write = write_report (maps, PNG encoding, reports)"}};
     fmt::print("{}\n", doc.dump(2));
     return;
   }
@@ -245,6 +250,7 @@ void run_bench_compare(const BenchCompareArgs& args) {
   row("map: renders side by side", map_renders);
   row("map: classes with legend", map_classes);
   row("map: depth difference", map_depth);
+  row("map: eye depth (a | b)", map_eye_depth);
   row("map: colour difference", map_color);
   row("map: per-term grid", map_terms);
   row("read: both EXR files", read);

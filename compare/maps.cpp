@@ -4,9 +4,15 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "common/image_io.h"
 
@@ -34,12 +40,65 @@ constexpr vec3 kBackgroundGrey{0.13f, 0.13f, 0.15f};   // not compared: backgrou
 constexpr vec3 kNotComparedGrey{0.55f, 0.55f, 0.55f};  // not compared: a tie or a mismatch
 constexpr float kDim = 0.3f;                           // the render under the classes
 
-ROI rgb_roi(int w, int h) {
-  return ROI(0, w, 0, h, 0, 1, 0, 3);
+// Every map is built in its final form, 8-bit RGB: nothing is converted when it is written,
+// and a paste of a float image (a colour bar's ramp) converts once, as it lands.
+ImageBuf rgb8(int w, int h) {
+  return ImageBuf(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8), OIIO::InitializePixels::No);
 }
 
 ImageBuf canvas(int w, int h, vec3 c) {
-  return IBA::fill({c.x, c.y, c.z}, rgb_roi(w, h));
+  ImageBuf out = rgb8(w, h);
+  IBA::fill(out, {c.x, c.y, c.z});
+  return out;
+}
+
+using Rgb8 = std::array<std::uint8_t, 3>;
+
+Rgb8 rgb8_of(vec3 c) {
+  return {to_8bit(c.x), to_8bit(c.y), to_8bit(c.z)};
+}
+
+// A colour map sampled once (ImageBufAlgo::color_map over a ramp of kLutSize values) and
+// looked up per pixel: one pass from value to 8-bit colour.
+constexpr int kLutSize = 1024;
+struct ColorLut {
+  std::vector<Rgb8> rgb;
+  explicit ColorLut(std::string_view map) : rgb(kLutSize) {
+    ImageBuf ramp(OIIO::ImageSpec(kLutSize, 1, 1, OIIO::TypeDesc::FLOAT));
+    auto* v = static_cast<float*>(ramp.localpixels());
+    for (int i = 0; i < kLutSize; ++i) v[i] = float(i) / float(kLutSize - 1);
+    const ImageBuf colors = IBA::color_map(ramp, 0, map);
+    for (int i = 0; i < kLutSize; ++i) {
+      float c[3];
+      colors.getpixel(i, 0, c, 3);
+      rgb[std::size_t(i)] = rgb8_of(vec3(c[0], c[1], c[2]));
+    }
+  }
+  // pos in [0, 1]
+  const Rgb8& operator()(float pos) const {
+    const int i = int(std::lround(std::clamp(pos, 0.0f, 1.0f) * float(kLutSize - 1)));
+    return rgb[std::size_t(i)];
+  }
+};
+
+const ColorLut& lut(std::string_view map) {
+  static std::mutex guard;
+  static std::vector<std::pair<std::string, std::unique_ptr<ColorLut>>> luts;
+  std::lock_guard lock(guard);
+  for (const auto& [name, l] : luts)
+    if (name == map) return *l;
+  luts.emplace_back(std::string(map), std::make_unique<ColorLut>(map));
+  return *luts.back().second;
+}
+
+std::uint8_t* rgb8_pixels(ImageBuf& image) {
+  return static_cast<std::uint8_t*>(image.localpixels());
+}
+
+void put(std::uint8_t* px, std::size_t i, const Rgb8& c) {
+  px[3 * i] = c[0];
+  px[3 * i + 1] = c[1];
+  px[3 * i + 2] = c[2];
 }
 
 void text(ImageBuf& dst, int x, int y, std::string_view s, int size, vec3 c = kText,
@@ -131,19 +190,6 @@ std::string with_levels(double v) {
   return fmt::format("{:.3g} ({:.3g}/255)", v, v * 255.0);
 }
 
-// Paints the pixels that were not compared (not SameTriangle) grey.
-void grey_out(ImageBuf& rgb, const Classification& classes) {
-  auto* px = static_cast<float*>(rgb.localpixels());
-  for (std::size_t i = 0; i < classes.pixel_count(); ++i) {
-    const Detail d = classes.detail[i];
-    if (d == Detail::SameTriangle) continue;
-    const vec3 g = d == Detail::BothBackground ? kBackgroundGrey : kNotComparedGrey;
-    px[3 * i] = g.x;
-    px[3 * i + 1] = g.y;
-    px[3 * i + 2] = g.z;
-  }
-}
-
 int band_width(int image_width, int f) {
   return std::max(image_width, 36 * f);
 }
@@ -198,8 +244,11 @@ int font_size_for(int image_height) {
 }
 
 ImageBuf render_image(const Framebuffer& fb) {
-  ImageBuf rgb = IBA::channels(color_view(fb), 3, {0, 1, 2});
-  IBA::clamp(rgb, rgb, 0.0f, 1.0f);
+  // As the renderers write their PNGs (common/image_io.h, to_8bit: clamped, rounded).
+  ImageBuf rgb = rgb8(fb.width, fb.height);
+  std::uint8_t* px = rgb8_pixels(rgb);
+  for (std::size_t i = 0; i < fb.pixel_count(); ++i)
+    put(px, i, {to_8bit(fb.color[i].x), to_8bit(fb.color[i].y), to_8bit(fb.color[i].z)});
   return rgb;
 }
 
@@ -226,23 +275,25 @@ ImageBuf class_layer(const Framebuffer& base, const Classification& classes) {
 }
 
 ImageBuf class_layer(const ImageBuf& render, const Classification& classes) {
-  // The dimmed render, opaque, under an overlay that is transparent where the pixel agrees.
-  ImageBuf under = IBA::mul(render, kDim);
-  under = IBA::channels(under, 4, {0, 1, 2, -1}, {0.0f, 0.0f, 0.0f, 1.0f}, {"R", "G", "B", "A"});
-  under.specmod().alpha_channel = 3;
-  ImageBuf overlay(OIIO::ImageSpec(classes.width, classes.height, 4, OIIO::TypeDesc::FLOAT));
-  overlay.specmod().alpha_channel = 3;
-  auto* px = static_cast<float*>(overlay.localpixels());
+  // The dimmed render where the pixel agrees, the kind's colour elsewhere, in one pass.
+  ImageBuf out = rgb8(classes.width, classes.height);
+  std::uint8_t* px = rgb8_pixels(out);
+  const ImageBuf base =
+      render.spec().format == OIIO::TypeDesc::UINT8 ? render : render.copy(OIIO::TypeDesc::UINT8);
+  const auto* in = static_cast<const std::uint8_t*>(base.localpixels());
+  std::array<Rgb8, kDetailCount> colors{};
+  for (int k = 0; k < kDetailCount; ++k) colors[std::size_t(k)] = rgb8_of(detail_color(Detail(k)));
   for (std::size_t i = 0; i < classes.pixel_count(); ++i) {
     const Detail d = classes.detail[i];
-    const bool show = class_of(d) != PixelClass::Agree;
-    const vec3 c = show ? detail_color(d) : vec3(0.0f);  // premultiplied by alpha 0 or 1
-    px[4 * i] = c.x;
-    px[4 * i + 1] = c.y;
-    px[4 * i + 2] = c.z;
-    px[4 * i + 3] = show ? 1.0f : 0.0f;
+    if (class_of(d) != PixelClass::Agree) {
+      put(px, i, colors[std::size_t(d)]);
+    } else {
+      for (int c = 0; c < 3; ++c)
+        px[3 * i + std::size_t(c)] =
+            std::uint8_t(std::lround(float(in[3 * i + std::size_t(c)]) * kDim));
+    }
   }
-  return IBA::channels(IBA::over(overlay, under), 3, {0, 1, 2});
+  return out;
 }
 
 ImageBuf with_class_legend(const ImageBuf& layer, const Classification& classes, int f) {
@@ -314,13 +365,20 @@ std::vector<Tick> heat_ticks(const HeatScale& s) {
 ImageBuf heat_layer(const ImageBuf& values, int channel, const HeatScale& scale,
                     const Classification& classes, std::string_view color_map) {
   const int nc = values.nchannels();
-  ImageBuf pos(OIIO::ImageSpec(classes.width, classes.height, 1, OIIO::TypeDesc::FLOAT));
   const auto* v = static_cast<const float*>(values.localpixels());
-  auto* p = static_cast<float*>(pos.localpixels());
-  for (std::size_t i = 0; i < classes.pixel_count(); ++i)
-    p[i] = scale.position(v[i * std::size_t(nc) + std::size_t(channel)]);
-  ImageBuf rgb = IBA::color_map(pos, 0, color_map);
-  grey_out(rgb, classes);
+  const ColorLut& map = lut(color_map);
+  const Rgb8 background = rgb8_of(kBackgroundGrey), not_compared = rgb8_of(kNotComparedGrey);
+  ImageBuf rgb = rgb8(classes.width, classes.height);
+  std::uint8_t* px = rgb8_pixels(rgb);
+  // Pixels that were not compared (not SameTriangle) grey.
+  for (std::size_t i = 0; i < classes.pixel_count(); ++i) {
+    const Detail d = classes.detail[i];
+    put(px, i,
+        d == Detail::SameTriangle
+            ? map(scale.position(v[i * std::size_t(nc) + std::size_t(channel)]))
+        : d == Detail::BothBackground ? background
+                                      : not_compared);
+  }
   return rgb;
 }
 
@@ -355,19 +413,17 @@ float depth_position(double rel) {
 }  // namespace
 
 ImageBuf depth_layer(const Classification& classes) {
-  ImageBuf v(OIIO::ImageSpec(classes.width, classes.height, 1, OIIO::TypeDesc::FLOAT));
-  auto* px = static_cast<float*>(v.localpixels());
-  for (std::size_t i = 0; i < classes.pixel_count(); ++i)
-    px[i] = classes.depth_rel[i] >= 0.0f ? depth_position(classes.depth_rel[i]) : 0.0f;
-  ImageBuf rgb = IBA::color_map(v, 0, "turbo");
+  const ColorLut& map = lut("turbo");
+  const Rgb8 background = rgb8_of(kBackgroundGrey), not_compared = rgb8_of(kNotComparedGrey);
+  ImageBuf rgb = rgb8(classes.width, classes.height);
+  std::uint8_t* px = rgb8_pixels(rgb);
   // Only pixels with a surface in both images have a depth difference.
-  auto* c = static_cast<float*>(rgb.localpixels());
   for (std::size_t i = 0; i < classes.pixel_count(); ++i) {
-    if (classes.depth_rel[i] >= 0.0f) continue;
-    const vec3 g = classes.detail[i] == Detail::BothBackground ? kBackgroundGrey : kNotComparedGrey;
-    c[3 * i] = g.x;
-    c[3 * i + 1] = g.y;
-    c[3 * i + 2] = g.z;
+    const float rel = classes.depth_rel[i];
+    put(px, i,
+        rel >= 0.0f                                   ? map(depth_position(rel))
+        : classes.detail[i] == Detail::BothBackground ? background
+                                                      : not_compared);
   }
   return rgb;
 }
@@ -419,21 +475,16 @@ ImageBuf eye_depth_layer(const Framebuffer& fb, const DepthRange& range) {
   // Positions 1 (near, bright) .. 0 (far) over the visible range; a range of one depth
   // (a plane facing the eye) is drawn bright.
   const double span = range.hi - range.lo;
-  ImageBuf pos(OIIO::ImageSpec(fb.width, fb.height, 1, OIIO::TypeDesc::FLOAT));
-  auto* p = static_cast<float*>(pos.localpixels());
+  const ColorLut& map = lut(kDepthMap);
+  const Rgb8 background = rgb8_of(kBackgroundGrey);
+  ImageBuf rgb = rgb8(fb.width, fb.height);
+  std::uint8_t* px = rgb8_pixels(rgb);
   for (std::size_t i = 0; i < fb.pixel_count(); ++i) {
     const bool surface = fb.object_id[i] >= 0 && std::isfinite(fb.z[i]);
-    p[i] = !surface     ? 0.0f
-           : span > 0.0 ? float(std::clamp((range.hi - double(fb.z[i])) / span, 0.0, 1.0))
-                        : 1.0f;
-  }
-  ImageBuf rgb = IBA::color_map(pos, 0, kDepthMap);
-  auto* c = static_cast<float*>(rgb.localpixels());
-  for (std::size_t i = 0; i < fb.pixel_count(); ++i) {
-    if (fb.object_id[i] >= 0 && std::isfinite(fb.z[i])) continue;
-    c[3 * i] = kBackgroundGrey.x;
-    c[3 * i + 1] = kBackgroundGrey.y;
-    c[3 * i + 2] = kBackgroundGrey.z;
+    put(px, i,
+        !surface     ? background
+        : span > 0.0 ? map(float((range.hi - double(fb.z[i])) / span))
+                     : map(1.0f));
   }
   return rgb;
 }

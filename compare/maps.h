@@ -1,7 +1,9 @@
-// maps.h: the images `rayster compare` writes, all made with OpenImageIO's ImageBufAlgo
-// (color_map for the heat maps, render_text for every label and number, over for the class
-// overlay, paste for layout, resample for the enlarged crops and the term grid).
-// docs/compare.md, "Reading the maps", says how to read each one.
+// maps.h: the images `rayster compare` writes, with OpenImageIO's ImageBufAlgo (color_map for
+// the heat maps, sampled once into a table; render_text for every label and number; fill and
+// paste for layout; resample for the enlarged crops and the term grid). Every image is built
+// in its final form, 8-bit RGB, each pixel written once: no float intermediates to convert,
+// composite or zero (docs/performance.md, "Compare"). docs/compare.md, "Reading the maps",
+// says how to read each one.
 //
 //   renders.png     a | b side by side, labelled
 //   classes.png     the classes colour-coded over a dimmed render of a, with a legend
@@ -33,7 +35,7 @@ vec3 detail_color(Detail d);
 // The label size for maps of an image this tall.
 int font_size_for(int image_height);
 
-// The render's colour as a 3-channel float image, clamped to [0, 1].
+// The render's colour as 8-bit RGB, exactly as the renderers write their PNGs.
 OIIO::ImageBuf render_image(const Framebuffer& fb);
 // Images of the same height side by side, each with its label above.
 OIIO::ImageBuf side_by_side(const std::vector<OIIO::ImageBuf>& images,
