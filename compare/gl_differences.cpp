@@ -48,7 +48,9 @@ std::vector<KnownDifference> gl_known_differences(const CompareResult& strict, C
     // GL_FLAT lights the provoking vertex; the colour checks would test that choice, not the
     // renderers: report them, do not gate on them.
     std::size_t over = gl.color.stats.over_bound;
-    std::erase_if(gl.checks, [](const Check& k) { return k.name.rfind("colour", 0) == 0; });
+    std::erase_if(gl.checks, [](const Check& k) {
+      return k.name.rfind("colour", 0) == 0 || k.name == "coplanar tie colours";
+    });
     gl.agree =
         std::all_of(gl.checks.begin(), gl.checks.end(), [](const Check& k) { return k.pass; });
     out.push_back({"flat_provoking_vertex",
