@@ -127,6 +127,14 @@ std::string render_command(const char* renderer, const std::string& scene_path,
   return cmd + extra;
 }
 
+// What scene mode holds at once, per pixel (docs/hardening.md, "Memory budget"): both renders
+// with every AOV (their hit buffers, framebuffers and EXR images), and compare's own per-pixel
+// classes, statistics and 8-bit maps, kCompareMapBytes.
+constexpr std::uint64_t kCompareMapBytes = 48;
+std::uint64_t compare_bytes_per_pixel() {
+  return 2 * render_bytes_per_pixel(true) + kCompareMapBytes;
+}
+
 // Scene mode and --against render SCENE as `rayster raycast` and `rayster raster` do: the
 // options parsed, the scene loaded, edited (--set) and sized by the same prepare().
 Scene prepare_scene(const CompareArgs& args, const std::string& scene_path,
@@ -141,6 +149,8 @@ Scene prepare_scene(const CompareArgs& args, const std::string& scene_path,
   render.set = args.set;
   render.quiet = args.quiet;
   render.output_required = false;  // compare writes its own folder (--out)
+  render.bytes_per_pixel = compare_bytes_per_pixel();
+  render.budget_what = "compare";
   Scene scene = prepare(render);
   options = render.options;
   options.interp = parse_interp(args.interp);

@@ -200,10 +200,15 @@ Scene prepare(RenderArgs& args) {
   }
   args.budget = memory_budget();  // --memory-budget's, set as it was parsed (app/options.h)
   const std::uint64_t pixels = std::uint64_t(scene.image.width) * std::uint64_t(scene.image.height);
-  check_memory_budget(pixels * render_bytes_per_pixel(args.needs_aovs()), args.budget,
-                      fmt::format("a {}x{} render{}", scene.image.width, scene.image.height,
-                                  args.needs_aovs() ? " with AOVs" : ""),
-                      size ? "--size" : "--memory-budget");
+  std::uint64_t per_pixel =
+      args.bytes_per_pixel != 0 ? args.bytes_per_pixel : render_bytes_per_pixel(args.needs_aovs());
+  // --terms: one float RGB layer a term (emission, global ambient, three per light, the texel).
+  if (!args.terms.empty()) per_pixel += (3 + 3 * scene.lights.size()) * 3 * sizeof(float);
+  check_memory_budget(
+      pixels * per_pixel, args.budget,
+      fmt::format("a {}x{} {}{}{}", scene.image.width, scene.image.height, args.budget_what,
+                  args.needs_aovs() ? " with AOVs" : "", args.terms.empty() ? "" : " and --terms"),
+      size ? "--size" : "--memory-budget");
   if (args.explain_pixel) {
     const ivec2 p = *args.explain_pixel;
     if (p.x < 0 || p.y < 0 || p.x >= scene.image.width || p.y >= scene.image.height)

@@ -40,6 +40,10 @@ struct RenderArgs {
   std::vector<std::string> set;  // --set POINTER=VALUE, in order (common/scene_overrides.h)
   std::string memory_budget;     // --memory-budget SIZE ("" = common/memory_budget.h's default)
   std::uint64_t budget = 0;      // parsed by prepare(): the bytes a render may hold
+  // What the memory budget is checked against, per pixel: 0 = one render's
+  // (render_bytes_per_pixel); a command holding more sets its own (compare: both renders).
+  std::uint64_t bytes_per_pixel = 0;
+  std::string budget_what = "render";  // named in the refusal: "a 640x480 render"
 
   RenderOptions options;  // parsed from the strings above by prepare()
   std::optional<ivec2> explain_pixel;

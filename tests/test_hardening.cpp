@@ -268,6 +268,14 @@ TEST_CASE("a render over the memory budget is refused before it allocates", "[ha
   // --steps keeps its animation frames: 1000 x 1000 at every 50 triangles is 104 frames.
   check_refused("raster --size 1000x1000 --steps frames --every 50 -o out.png --memory-budget 1G",
                 "--steps at 1000x1000 (104 animation frames) needs about 1.2 GiB");
+  // compare holds both renders with every AOV and its maps: 256 bytes a pixel, 768 MiB here.
+  check_refused("compare --size 2048x1536 --out d --memory-budget 500M",
+                "a 2048x1536 compare needs about 768.0 MiB for its buffers");
+  // --terms adds a float RGB layer a term: the built-in scene's 2 lights make 9 layers, 108
+  // bytes a pixel on the render's 40: 592 MiB at 2048x2048, refused within 500 MiB (the
+  // render alone, 160 MiB, would fit).
+  check_refused("raycast --size 2048x2048 -o out.png --terms t.exr --memory-budget 500M",
+                "a 2048x2048 render and --terms needs about 592.0 MiB");
   check_refused("raster -o out.png --memory-budget 0", "expected a size such as 512M");
   check_refused("raster -o out.png --memory-budget 12Q", "expected a size such as 512M");
   // The same render within a budget that fits it is drawn.
