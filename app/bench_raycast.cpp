@@ -55,6 +55,7 @@ void bare_trace(const raycast::EmbreeScene& scene, const std::vector<Tile>& tile
 struct ThreadResult {
   int threads = 0;
   Stats vertex, build, render, bare;
+  Stats color_only;  // the render without AOVs, as `rayster raycast -o` runs it
 };
 
 struct SceneResult {
@@ -112,8 +113,14 @@ SceneResult bench_one(const std::string& name, const BenchArgs& args) {
     // One warm-up of each, then render and bare alternately (so drift hits both alike). The
     // render keeps its buffers from frame to frame, as an interactive renderer (and the
     // rasterizer's benchmark, and OpenGL) does.
-    raycast::Raycaster raycaster;
+    // The colour-only render (ropt_color: no AOVs, what `rayster raycast -o` does) is the third
+    // of each round, with a Raycaster of its own so that neither reallocates its buffers.
+    raycast::RaycastOptions ropt_color = ropt;
+    ropt_color.aovs = false;
+    raycast::Raycaster raycaster, raycaster_color;
+    std::vector<double> color_only;
     (void)raycaster.render(*embree, ropt);
+    (void)raycaster_color.render(*embree, ropt_color);
     bare_trace(*embree, tiles, threads);
     for (int r = 0; r < args.repeats; ++r) {
       auto start = Clock::now();
@@ -122,8 +129,12 @@ SceneResult bench_one(const std::string& name, const BenchArgs& args) {
       start = Clock::now();
       bare_trace(*embree, tiles, threads);
       bare.push_back(seconds_since(start));
+      start = Clock::now();
+      (void)raycaster_color.render(*embree, ropt_color);
+      color_only.push_back(seconds_since(start));
     }
-    out.results.push_back({threads, stats(vertex), stats(build), stats(render), stats(bare)});
+    out.results.push_back(
+        {threads, stats(vertex), stats(build), stats(render), stats(bare), stats(color_only)});
   }
   return out;
 }
@@ -135,17 +146,20 @@ double mrays(const SceneResult& s, double seconds) {
 void print_text(const SceneResult& s, const BenchArgs& args) {
   fmt::print("{}: {} triangles, {}x{} = {} rays, Phong, {} repeats (min / median)\n", s.name,
              s.triangles, s.width, s.height, s.width * s.height, args.repeats);
-  fmt::print("  {:>7}  {:>17}  {:>17}  {:>17}  {:>15}  {:>17}  {:>15}  {:>11}\n", "threads",
-             "vertex stage ms", "BVH build ms", "render ms", "render Mrays/s", "bare trace ms",
-             "bare Mrays/s", "ratio");
+  fmt::print("  {:>7}  {:>17}  {:>17}  {:>17}  {:>15}  {:>17}  {:>15}  {:>11}  {:>17}  {:>11}\n",
+             "threads", "vertex stage ms", "BVH build ms", "render ms", "render Mrays/s",
+             "bare trace ms", "bare Mrays/s", "ratio", "colour-only ms", "ratio");
   for (const ThreadResult& r : s.results) {
     fmt::print(
         "  {:>7}  {:>8.2f}/{:<8.2f}  {:>8.2f}/{:<8.2f}  {:>8.2f}/{:<8.2f}  {:>7.1f}/{:<7.1f}  "
-        "{:>8.2f}/{:<8.2f}  {:>7.1f}/{:<7.1f}  {:>5.2f}/{:<5.2f}\n",
+        "{:>8.2f}/{:<8.2f}  {:>7.1f}/{:<7.1f}  {:>5.2f}/{:<5.2f}  {:>8.2f}/{:<8.2f}  "
+        "{:>5.2f}/{:<5.2f}\n",
         r.threads, r.vertex.min * 1e3, r.vertex.median * 1e3, r.build.min * 1e3,
         r.build.median * 1e3, r.render.min * 1e3, r.render.median * 1e3, mrays(s, r.render.min),
         mrays(s, r.render.median), r.bare.min * 1e3, r.bare.median * 1e3, mrays(s, r.bare.min),
-        mrays(s, r.bare.median), r.bare.min / r.render.min, r.bare.median / r.render.median);
+        mrays(s, r.bare.median), r.bare.min / r.render.min, r.bare.median / r.render.median,
+        r.color_only.min * 1e3, r.color_only.median * 1e3, r.bare.min / r.color_only.min,
+        r.bare.median / r.color_only.median);
   }
 }
 
@@ -167,7 +181,11 @@ nlohmann::json to_json(const SceneResult& s) {
          {"bare_mrays_per_s",
           {{"best", mrays(s, r.bare.min)}, {"median", mrays(s, r.bare.median)}}},
          {"ratio",
-          {{"min", r.bare.min / r.render.min}, {"median", r.bare.median / r.render.median}}}});
+          {{"min", r.bare.min / r.render.min}, {"median", r.bare.median / r.render.median}}},
+         {"color_only_render_ms", ms(r.color_only)},
+         {"color_only_ratio",
+          {{"min", r.bare.min / r.color_only.min},
+           {"median", r.bare.median / r.color_only.median}}}});
   }
   return {{"scene", s.name},    {"triangles", s.triangles},   {"width", s.width},
           {"height", s.height}, {"rays", s.width * s.height}, {"results", results}};
@@ -198,7 +216,9 @@ void run_bench(const BenchArgs& args) {
                                       {"scenes", all}}
                            .dump(2));
   } else {
-    fmt::print("ratio = bare trace time / render time (1 = shading and AOVs cost nothing)\n");
+    fmt::print(
+        "ratio = bare trace time / render time (1 = shading and AOVs cost nothing); render: "
+        "with every AOV, as `rayster raycast --aov`; colour-only: as `rayster raycast -o`\n");
   }
 }
 
