@@ -486,6 +486,13 @@ json explain_answer(const RenderRequest& r) {
           {"server_ms", ms_since(t0)}};
 }
 
+// The camera's settings as the page shows and edits them (eye, center, up, fovy, near, far).
+json camera_json(const CameraSettings& c) {
+  return {{"eye", to_json(c.eye)}, {"center", to_json(c.center)},
+          {"up", to_json(c.up)},   {"fovy", c.fovy},
+          {"near", c.near},        {"far", c.far}};
+}
+
 // The side view, lecture 01's picture live: the plane through the eye and the pixel's column
 // of the image plane (it holds every ray of that column, the pixel's among them), drawn with
 // eye depth d (along the view axis: the ray parameter t) across and eye-space y up. In it: the
@@ -592,13 +599,7 @@ json side_view(const Frame& frame, const raycast::EmbreeScene& embree, ivec2 pix
           {"plane", fmt::format("the plane through the eye and pixel column {} (x_eye = {:.4g} "
                                 "d): every ray of the column lies in it",
                                 pixel.x, s)},
-          {"camera",
-           {{"eye", to_json(c.eye)},
-            {"center", to_json(c.center)},
-            {"up", to_json(c.up)},
-            {"fovy", c.fovy},
-            {"near", c.near},
-            {"far", c.far}}},
+          {"camera", camera_json(c)},
           {"frustum", {{"top", top}, {"bottom", bottom}, {"near", c.near}, {"far", c.far}}},
           {"ray",
            {{"from", eye_of(e.ray.at(e.ray.tnear))},
@@ -839,13 +840,7 @@ json scene_list(const std::vector<SceneEntry>& scenes) {
                     {"width", s.scene.image.width},
                     {"height", s.scene.image.height},
                     {"triangles", s.scene.triangle_count()},
-                    {"camera",
-                     {{"eye", to_json(c.eye)},
-                      {"center", to_json(c.center)},
-                      {"up", to_json(c.up)},
-                      {"fovy", c.fovy},
-                      {"near", c.near},
-                      {"far", c.far}}},
+                    {"camera", camera_json(c)},
                     {"lights", lights},
                     {"materials", materials}});
   }
