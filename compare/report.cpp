@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "common/image_io.h"
+#include "common/tiles.h"
 #include "compare/maps.h"
 
 namespace rayster::compare {
@@ -533,7 +534,7 @@ std::string write_report(const CompareInput& in, const CompareResult& r, const s
   const fs::path out(dir);
   std::error_code ec;
   fs::create_directories(out / "crops", ec);
-  tbb::task_arena arena(in.threads > 0 ? in.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena = render_arena(in.threads);
   arena.execute([&] { write_images(in, r, out, tol); });
   // The reports last: a page never points at an image that is not there yet.
   write_text((out / "report.json").string(), report_json(in, r, tol).dump(2) + "\n");
