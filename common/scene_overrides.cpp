@@ -183,6 +183,11 @@ SceneOverride parse_override(const std::string& text) {
         fmt::format("\"{}\" is not a JSON Pointer ('~' must be followed by 0 or 1)", o.pointer));
   }
   try {
+    (void)json(o.pointer).dump();  // a field name, as in the scene file, is UTF-8 text
+  } catch (const json::exception&) {
+    throw InputError("", "--set " + text, "the pointer is not UTF-8 text");
+  }
+  try {
     o.value = json::parse(value);
   } catch (const json::exception&) {
     throw InputError("", "--set " + text,

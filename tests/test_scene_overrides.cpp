@@ -111,6 +111,10 @@ TEST_CASE("a malformed --set is refused before any scene is read", "[overrides]"
   CHECK(message("/camera/~2=1").find("is not a JSON Pointer") != std::string::npos);
   CHECK(message("/camera/near=abc").find("is not JSON") != std::string::npos);
   CHECK(message(std::string(5000, '/') + "=1").find("longer than") != std::string::npos);
+  // fuzz/corpus/set/pointer_not_utf8.txt: a field name that is not UTF-8 once made the
+  // edited document fail to serialise (an internal error, not a message).
+  CHECK(message("/came\x8e\x9e=1").find("is not UTF-8 text") != std::string::npos);
+  CHECK(message("/came\x8e\x9e=1").find('\n') == std::string::npos);
   CHECK(parse_override("/a~1b/c~0d=\"x=y\"").value == "x=y");  // only the first '=' splits
 }
 
