@@ -17,11 +17,13 @@ target_link_libraries(rayster_fuzz_loaders
   PUBLIC glm::glm TBB::tbb OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE tinyobjloader::tinyobjloader)
 
-set(RAYSTER_FUZZERS fuzz_scene_json fuzz_obj fuzz_ray fuzz_set)
+set(RAYSTER_FUZZERS fuzz_scene_json fuzz_obj fuzz_ray fuzz_set fuzz_request)
 foreach(name ${RAYSTER_FUZZERS})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE rayster_fuzz_loaders)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The viewer's request parsing alone (no server, no renderers): app/serve_request.cpp.
+target_sources(fuzz_request PRIVATE ${PROJECT_SOURCE_DIR}/app/serve_request.cpp)
 add_custom_target(fuzzers DEPENDS ${RAYSTER_FUZZERS})
