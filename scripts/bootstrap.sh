@@ -8,7 +8,8 @@
 #                               RAYSTER_FUZZ_SECONDS (default 60); fails on a crash or a hang
 #
 # Only Debian packages are fetched (apt-get, skipped when everything is present); the build
-# itself downloads nothing. Set RAYSTER_PRESET=debug|asan to build another preset.
+# itself downloads nothing. Set RAYSTER_PRESET=debug|asan to build another preset, and
+# RAYSTER_TEST_EXCLUDE=REGEX to leave tests out by name.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -111,8 +112,15 @@ case "$mode" in
     install_missing_packages
     install_browser_tests
     build
-    echo "== running every test"
-    ctest --preset "$preset"
+    # RAYSTER_TEST_EXCLUDE: a regular expression of test names to leave out (ctest -E), for
+    # CI's sanitizer run (.ci/run); unset, every test runs.
+    if [ -n "${RAYSTER_TEST_EXCLUDE:-}" ]; then
+      echo "== running every test but those matching: $RAYSTER_TEST_EXCLUDE"
+      ctest --preset "$preset" -E "$RAYSTER_TEST_EXCLUDE"
+    else
+      echo "== running every test"
+      ctest --preset "$preset"
+    fi
     ;;
   fuzz)
     run_fuzzers
