@@ -82,7 +82,7 @@ void run_raster(RasterArgs& args) {
                                          1);
     check_memory_budget(
         pixels * (render_bytes_per_pixel(false) + 3 * 3 + 4 + 1 + 4) + frames * pixels * 12,
-        args.render.budget,
+        memory_budget(),  // --memory-budget's, set as it was parsed (app/options.h)
         fmt::format("--steps at {}x{} ({} animation frames)", scene.image.width, scene.image.height,
                     frames),
         "--steps");

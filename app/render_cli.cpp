@@ -198,14 +198,13 @@ Scene prepare(RenderArgs& args) {
     scene.image.width = size->x;
     scene.image.height = size->y;
   }
-  args.budget = memory_budget();  // --memory-budget's, set as it was parsed (app/options.h)
   const std::uint64_t pixels = std::uint64_t(scene.image.width) * std::uint64_t(scene.image.height);
   std::uint64_t per_pixel =
       args.bytes_per_pixel != 0 ? args.bytes_per_pixel : render_bytes_per_pixel(args.needs_aovs());
   // --terms: one float RGB layer a term (emission, global ambient, three per light, the texel).
   if (!args.terms.empty()) per_pixel += (3 + 3 * scene.lights.size()) * 3 * sizeof(float);
   check_memory_budget(
-      pixels * per_pixel, args.budget,
+      pixels * per_pixel, memory_budget(),
       fmt::format("a {}x{} {}{}{}", scene.image.width, scene.image.height, args.budget_what,
                   args.needs_aovs() ? " with AOVs" : "", args.terms.empty() ? "" : " and --terms"),
       size ? "--size" : "--memory-budget");

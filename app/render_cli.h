@@ -39,7 +39,6 @@ struct RenderArgs {
   std::string profile;           // --profile ROW ("" = none)
   std::vector<std::string> set;  // --set POINTER=VALUE, in order (common/scene_overrides.h)
   std::string memory_budget;     // --memory-budget SIZE ("" = common/memory_budget.h's default)
-  std::uint64_t budget = 0;      // parsed by prepare(): the bytes a render may hold
   // What the memory budget is checked against, per pixel: 0 = one render's
   // (render_bytes_per_pixel); a command holding more sets its own (compare: both renders).
   std::uint64_t bytes_per_pixel = 0;

@@ -157,9 +157,9 @@ TEST_CASE("compare: coincident faces are coplanar ties and agree when they look 
       CHECK(run.exit_code == 0);
       CHECK(run.out.find("coplanar tie") != std::string::npos);
       const auto j = nlohmann::json::parse(read_text(out + "/report.json"));
-      // Both renderers see the one plane, each reporting one of the coincident triangles:
-      // before this class, these pixels were edge ties (one object) or crossing ties (two)
-      // over a whole area, and the gate failed although the colours agree.
+      // Both renderers see the one plane, each reporting one of the coincident triangles: a
+      // whole area of such pixels, neither an edge nor a crossing, which passes the gate
+      // because the colours agree.
       CHECK(j["classes"]["coplanar_tie"].get<int>() > 20);
       CHECK(j["details"]["coplanar"] == j["classes"]["coplanar_tie"]);
       CHECK(j["classes"]["edge_tie"].get<int>() <= 3);
