@@ -70,12 +70,9 @@ RenderRequest parse_request(const std::string& text, const std::vector<SceneEntr
     if (s.id == id) r.scene = &s;
   if (r.scene == nullptr) {
     // Never a path: only a listed id names a scene (the id is not echoed raw).
-    std::string shown = id.substr(0, 64);
-    for (char& c : shown)
-      if (static_cast<unsigned char>(c) < 0x20 || c == '"') c = '?';
     throw HttpError{404, fmt::format("request: /scene: unknown scene \"{}\" (GET /api/scenes "
                                      "lists the scenes served)",
-                                     shown)};
+                                     printable(id, 64))};
   }
   r.shading = string_field(body, "shading", r.shading);
   r.interp = string_field(body, "interp", r.interp);

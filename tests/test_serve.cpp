@@ -194,6 +194,8 @@ TEST_CASE("rayster serve refuses each class of bad request with a 4xx and one me
        400, "--explain: pixel 64,0 is outside the 64x48 image"},
       {"/api/render", json{{"scene", "default"}, {"x", 1}}.dump(), 400, "unknown field \"x\""},
       {"/api/render", json{{"scene", "nope"}}.dump(), 404, "unknown scene \"nope\""},
+      {"/api/render", json{{"scene", "a\nb\x01" + std::string(100, 'x')}}.dump(), 404,
+       "unknown scene \"a\\nb\\x01" + std::string(60, 'x') + "…\""},
       {"/api/render", json{{"scene", "default"}, {"size", "4000x4000"}}.dump(), 413,
        "larger than the viewer's limit"},
       {"/api/render", json{{"scene", "default"}, {"size", "100000x2"}}.dump(), 400,

@@ -705,7 +705,10 @@ function drawSide(svg, legendBox, caption, side) {
   if (nearest) {
     svg.append(svgEl("circle", { cx: X(nearest.at[0]), cy: Y(nearest.at[1]), r: 7, fill: "none", stroke: "#4ddc60",
                                  "stroke-width": 3, "data-kind": "nearest", "data-t": nearest.t }));
-    svg.append(svgEl("text", { x: X(nearest.at[0]) + 9, y: Y(nearest.at[1]) - 9 },
+    // The label goes on the side of the ring with more room, so that it is never cut off.
+    const right = X(nearest.at[0]) < W / 2;
+    svg.append(svgEl("text", { x: X(nearest.at[0]) + (right ? 9 : -9), y: Y(nearest.at[1]) - 9,
+                               "text-anchor": right ? "start" : "end", "data-kind": "nearest-label" },
                      `nearest: object ${nearest.object} prim ${nearest.prim}, t = ${fmt(nearest.t)}`));
     legend.push(["the nearest crossing: what the pixel shows", "#4ddc60", "dot"]);
   }

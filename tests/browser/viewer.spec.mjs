@@ -136,6 +136,11 @@ test("load, pick a scene, click a pixel: both panels agree with --explain --json
   expect(await side.locator('line[data-kind="segment"]').count()).toBeGreaterThan(10);
   await expect(side.locator('circle[data-kind="crossing"]')).toHaveCount(a.crossings.length - 1);
   await expect(side.locator('circle[data-kind="nearest"]')).toHaveAttribute("data-t", String(nearest.t));
+  // The nearest crossing's label is inside the picture, not cut off at its edge.
+  const [label, picture] = await Promise.all([side.locator('text[data-kind="nearest-label"]').boundingBox(),
+                                              side.boundingBox()]);
+  expect(label.x).toBeGreaterThanOrEqual(picture.x);
+  expect(label.x + label.width).toBeLessThanOrEqual(picture.x + picture.width);
   await expect(page.locator("#side-legend")).toContainText(`the ray of pixel (${x}, ${y})`);
   await page.locator("#side").screenshot({ path: `${out}/viewer-side.png` });
   await page.locator("#explain").screenshot({ path: `${out}/viewer-explain.png` });
