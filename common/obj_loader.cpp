@@ -1,11 +1,21 @@
 // obj_loader.cpp: Wavefront OBJ files and their MTL materials, through tinyobjloader.
 //
-// tinyobjloader parses the OBJ and, through the MaterialReader below, its mtllib files (its own
-// LoadMtl). Before it does, a short pass over the text checks what tinyobjloader would let
-// through silently (it reads "nan" or "abc" as 0, and reports an out-of-range index only as a
-// warning pointing at the last line), and remembers the line and corner count of every face,
-// so that every error can name the line at fault and faces of any length work (tinyobjloader
-// counts a face's corners in one byte; the indices themselves it keeps in full).
+// tinyobjloader parses the OBJ through its callback interface (LoadObjWithCallback) and,
+// through the MaterialReader below, its mtllib files (its own LoadMtl). Each face is triangulated
+// and added to its mesh as tinyobjloader reports it, so that no face is kept beyond what the mesh
+// needs (LoadObj's per-face index lists cost several times the file). Before it parses, a short
+// pass over the text checks what tinyobjloader would let through silently (it reads "nan" or
+// "abc" as 0, and reports an out-of-range index only as a warning pointing at the last line),
+// and remembers the line of every face, so that every error can name the line at fault.
+//
+// The callback interface reports less than LoadObj did, and this file makes up for it, so that
+// the meshes are what LoadObj's lists gave: indices come raw (1-based, negative ones relative,
+// 0 for none) and are resolved here, against the counts defined so far, as LoadObj's fixIndex
+// does; material ids are looked up here, by the first word of the usemtl name as LoadObj read
+// it (the callback passes the rest of the line); a line "usemtl" alone or "usemtlNAME", which
+// LoadObj took as a usemtl and the callback skips, is found by the line check and applied before
+// the next face; the 'l', 'p' and 'vw' lines LoadObj refused are refused by the line check.
+// Groups ('g', 'o') and smoothing groups ('s') are not used, as before: faces merge in file order.
 //
 // What comes out (docs/shapes.md, "OBJ meshes", is the reference):
 // - faces in file order, grouped by usemtl material (groups in order of first use); each face
@@ -30,8 +40,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -39,6 +52,7 @@
 #include <regex>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -127,17 +141,29 @@ std::string read_text(const std::string& path, const char* kind) {
 
 // --- Checking the text ---------------------------------------------------------------------------
 
+// A usemtl line that tinyobjloader's callback interface does not report: "usemtl" alone (name
+// "") or "usemtlNAME" without a space; LoadObj took both as a usemtl.
+struct UnreportedUsemtl {
+  int line;
+  std::string name;
+};
+
 struct ObjScan {
-  std::vector<int> face_lines;            // line of each face (all have >= 3 corners)
-  std::vector<std::uint32_t> face_sizes;  // corners of each face
-  std::vector<int> position_lines;        // line of each v, in order
-  std::vector<int> normal_lines;          // line of each vn
-  std::vector<int> texcoord_lines;        // line of each vt
-  std::size_t points = 0, lines = 0;      // vertices of 'p' statements; 'l' statements
+  std::vector<int> face_lines;        // line of each face (all have >= 3 corners)
+  std::uint64_t corners = 0;          // corners of all faces
+  bool all_have_normals = true;       // every face corner has a normal index (v//vn, v/vt/vn)
+  bool forward_reference = false;     // some face refers to a v, vt or vn defined after it
+  std::vector<int> position_lines;    // line of each v, in order
+  std::vector<int> normal_lines;      // line of each vn
+  std::vector<int> texcoord_lines;    // line of each vt
+  std::size_t points = 0, lines = 0;  // vertices of 'p' statements; 'l' statements
   int first_point_line = 0, first_line_line = 0;
   std::map<std::string, int> usemtl_lines;  // each usemtl name, with its first line
   std::map<std::string, int> mtllib_lines;  // each mtllib file name, with its first line
   bool has_content = false;                 // anything but blank lines and comments
+  std::vector<int> usemtl_reported;         // line of each usemtl the callback reports, in order
+  std::vector<UnreportedUsemtl> usemtl_unreported;  // in order
+  std::optional<InputError> tinyobj_refusal;        // the first line LoadObj refused to parse
 };
 
 std::string line_place(int line) {
@@ -181,9 +207,10 @@ void check_number(std::string_view token, int line, const std::string& path, con
 }
 
 // One face corner: "v", "v/vt", "v//vn" or "v/vt/vn", each a non-zero integer; a negative one
-// counts back from the last one defined so far and must not reach before the first.
-void check_corner(std::string_view corner, int line, const std::string& path,
-                  const int (&so_far)[3]) {
+// counts back from the last one defined so far and must not reach before the first. Returns
+// whether the corner has a normal index; sets `forward` when it refers to one defined later.
+bool check_corner(std::string_view corner, int line, const std::string& path,
+                  const int (&so_far)[3], bool& forward) {
   static constexpr const char* kWhat[3] = {"vertex position", "texture coordinate", "normal"};
   const auto bad = [&](const std::string& why) {
     throw InputError(path, line_place(line), fmt::format("face vertex '{}' {}", corner, why));
@@ -209,11 +236,54 @@ void check_corner(std::string_view corner, int line, const std::string& path,
         bad(fmt::format("counts back {} {}s, but only {} are defined before this line", -index,
                         kWhat[part], so_far[part]));
       }
+      if (index > so_far[part]) forward = true;
     }
     if (slash == std::string_view::npos) break;
     pos = slash + 1;
     ++part;
   }
+  return part == 2;  // a third part is never empty (checked above)
+}
+
+// Whether tinyobjloader's LoadObj refused the rest of an 'l' or 'p' line: its parseTriple, step
+// by step, failing where atoi reads an index as 0.
+bool loadobj_refuses_indices(const std::string& rest) {
+  const char* token = rest.c_str();
+  const auto index = [&] {
+    const bool ok = std::atoi(token) != 0;
+    token += std::strcspn(token, "/ \t\r");
+    return ok;
+  };
+  while (*token != '\0' && *token != '\r' && *token != '\n') {
+    if (!index()) return true;
+    if (*token == '/') {
+      ++token;
+      if (*token == '/') {  // i//k
+        ++token;
+        if (!index()) return true;
+      } else {  // i/j or i/j/k
+        if (!index()) return true;
+        if (*token == '/') {
+          ++token;
+          if (!index()) return true;
+        }
+      }
+    }
+    token += std::strspn(token, " \t\r");
+  }
+  return false;
+}
+
+// Whether tinyobjloader's LoadObj refused this one line (used for its 'vw' skin weights, which
+// it refuses with a negative joint; the callback interface skips them).
+bool loadobj_refuses_line(std::string_view content) {
+  std::istringstream in{std::string(content)};
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warnings, error;
+  return !tinyobj::LoadObj(&attrib, &shapes, &materials, &warnings, &error, &in, nullptr,
+                           /*triangulate=*/false, /*default_vcols_fallback=*/false);
 }
 
 // Lines end at \n, \r\n or a lone \r, as tinyobjloader counts them.
@@ -235,6 +305,24 @@ ObjScan scan(const std::string& text, const std::string& path) {
     result.has_content = true;
     const std::string_view keyword = words[0];
     const std::size_t arguments = words.size() - 1;
+    // Where the keyword ends in the line: LoadObj and its callback interface test the next
+    // character.
+    const std::size_t after = std::size_t(keyword.data() - content.data()) + keyword.size();
+    // The first line LoadObj refused, as it said it (messages of tinyobjloader 2.0).
+    const auto refused = [&](const std::string& what) {
+      if (result.tinyobj_refusal) return;
+      result.tinyobj_refusal =
+          InputError(path, line_place(line),
+                     fmt::format("tinyobjloader cannot parse the file: Failed parse `{}line {}.)",
+                                 what, line));
+    };
+    if (keyword.starts_with("usemtl")) {
+      if (keyword.size() == 6 && after < content.size()) {
+        result.usemtl_reported.push_back(line);
+      } else {
+        result.usemtl_unreported.push_back({line, std::string(keyword.substr(6))});
+      }
+    }
 
     if (keyword == "v" || keyword == "vn") {
       const bool position = keyword == "v";
@@ -261,15 +349,30 @@ ObjScan scan(const std::string& text, const std::string& path) {
       }
       const int so_far[3] = {int(result.position_lines.size()), int(result.texcoord_lines.size()),
                              int(result.normal_lines.size())};
-      for (std::size_t i = 1; i < words.size(); ++i) check_corner(words[i], line, path, so_far);
+      for (std::size_t i = 1; i < words.size(); ++i) {
+        bool forward = false;
+        const bool normal = check_corner(words[i], line, path, so_far, forward);
+        result.all_have_normals = result.all_have_normals && normal;
+        result.forward_reference = result.forward_reference || forward;
+      }
       result.face_lines.push_back(line);
-      result.face_sizes.push_back(std::uint32_t(arguments));
-    } else if (keyword == "p") {
-      if (result.points == 0) result.first_point_line = line;
-      result.points += arguments;
-    } else if (keyword == "l") {
-      if (result.lines == 0) result.first_line_line = line;
-      ++result.lines;
+      result.corners += arguments;
+    } else if (keyword == "p" || keyword == "l") {
+      if (keyword == "p") {
+        if (result.points == 0) result.first_point_line = line;
+        result.points += arguments;
+      } else {
+        if (result.lines == 0) result.first_line_line = line;
+        ++result.lines;
+      }
+      if (after < content.size() &&
+          loadobj_refuses_indices(std::string(content.substr(after + 1)))) {
+        refused(fmt::format("{}' line(e.g. zero value for vertex index. ", keyword));
+      }
+    } else if (keyword == "vw") {
+      if (after < content.size() && loadobj_refuses_line(content)) {
+        refused("vw' line. joint_id is negative. ");
+      }
     } else if (keyword == "usemtl" || keyword == "mtllib") {
       // The rest of the line, as tinyobjloader reads it (a usemtl name may contain spaces).
       std::string_view rest = content.substr(content.find(keyword) + keyword.size());
@@ -293,45 +396,6 @@ std::string place_from_tinyobj(const std::string& error) {
   std::smatch match;
   if (std::regex_search(error, match, kLine)) return "line " + match[1].str();
   return "";
-}
-
-// --- Building the mesh --------------------------------------------------------------------------
-
-struct CornerKey {
-  int position, normal, texcoord;
-  bool operator==(const CornerKey&) const = default;
-};
-struct CornerKeyHash {
-  std::size_t operator()(const CornerKey& k) const {
-    std::size_t h = std::size_t(k.position) * 0x9E3779B97F4A7C15ull;
-    h ^= std::size_t(k.normal) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-    h ^= std::size_t(k.texcoord) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-    return h;
-  }
-};
-
-bool finite3(const std::vector<tinyobj::real_t>& values, std::size_t i) {
-  return std::isfinite(values[3 * i]) && std::isfinite(values[3 * i + 1]) &&
-         std::isfinite(values[3 * i + 2]);
-}
-
-// Coordinates that overflow a float (1e39) pass the text check and come out infinite.
-void check_finite(const tinyobj::attrib_t& attrib, const ObjScan& scan, const std::string& path) {
-  const auto report = [&](const std::vector<int>& lines, std::size_t i, const char* what) {
-    const std::string place = i < lines.size() ? line_place(lines[i]) : "";
-    throw InputError(path, place, fmt::format("{} is too large for a float", what));
-  };
-  for (std::size_t i = 0; i < attrib.vertices.size() / 3; ++i) {
-    if (!finite3(attrib.vertices, i)) report(scan.position_lines, i, "a vertex coordinate");
-  }
-  for (std::size_t i = 0; i < attrib.normals.size() / 3; ++i) {
-    if (!finite3(attrib.normals, i)) report(scan.normal_lines, i, "a normal coordinate");
-  }
-  for (std::size_t i = 0; i < attrib.texcoords.size(); ++i) {
-    if (!std::isfinite(attrib.texcoords[i])) {
-      report(scan.texcoord_lines, i / 2, "a texture coordinate");
-    }
-  }
 }
 
 // --- Materials -----------------------------------------------------------------------------------
@@ -363,6 +427,7 @@ class MtlLibrary : public tinyobj::MaterialReader {
   bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                   std::map<std::string, int>* map, std::string* /*warn*/,
                   std::string* err) override {
+    names = map;
     const std::string path = find_file(folder_, name);
     if (path.empty()) {
       missing.push_back(name);
@@ -381,6 +446,7 @@ class MtlLibrary : public tinyobj::MaterialReader {
     tinyobj::LoadMtl(map, materials, &in, &mtl_warnings, err);
     sources.resize(materials->size(), path);
     for (std::size_t i = first; i < materials->size(); ++i) sources[i] = path;
+    all_materials = *materials;
     std::istringstream lines(mtl_warnings);
     for (std::string line; std::getline(lines, line);) {
       if (!line.empty()) warnings.push_back(fmt::format("{}: {}", path, line));
@@ -388,6 +454,9 @@ class MtlLibrary : public tinyobj::MaterialReader {
     return true;
   }
 
+  std::vector<tinyobj::material_t> all_materials;  // every material read, by index
+  // tinyobjloader's material name -> index, while it parses (null before the first mtllib)
+  const std::map<std::string, int>* names = nullptr;
   std::vector<std::string> sources;   // the .mtl of each material, by index
   std::vector<std::string> missing;   // mtllib names not found
   std::vector<std::string> warnings;  // LoadMtl's own
@@ -506,49 +575,44 @@ ObjMaterial map_material(const tinyobj::material_t& t, const std::string& mtl_pa
 
 // --- Building the meshes -------------------------------------------------------------------------
 
-// One face as tinyobjloader returned it: its corners and its material.
-struct FaceRef {
-  const tinyobj::index_t* corners;
-  std::uint32_t count;
-  int material;  // tinyobjloader's material id; -1 for none
-};
+// What loading holds at its peak (docs/hardening.md, "OBJ meshes", measured, with a margin): per
+// byte of the file, its text in tinyobjloader's stream; per face, its line number; per corner,
+// the triangles and their face numbers (16 bytes a triangle); per v, vt and vn line, its line
+// number, its value and, for a v, its smooth-normal sum; per mesh vertex, its position, normal
+// and texture coordinate, its position index and its entry in the table of corners already
+// seen. Checked against the memory budget before tinyobjloader parses anything, counting one
+// vertex a position (at most one a corner), so that a file of many short faces is refused, not
+// loaded until the machine swaps; and again while the meshes grow past that many vertices.
+constexpr std::uint64_t kLoadBytesPerByte = 2, kLoadBytesPerFace = 8, kLoadBytesPerCorner = 32,
+                        kLoadBytesPerCoordinate = 48, kLoadBytesPerVertex = 128;
 
-struct Parsed {
-  ObjScan scan;
-  tinyobj::attrib_t attrib;
-  std::vector<tinyobj::shape_t> shapes;
-  std::vector<tinyobj::material_t> materials;
-  std::vector<FaceRef> faces;  // every face, file order
-  bool all_have_normals = true;
-  MtlLibrary library{fs::path()};
-};
+// The estimate for `vertices` mesh vertices in all.
+std::uint64_t load_memory(std::size_t file_bytes, const ObjScan& checked, std::uint64_t vertices) {
+  const std::uint64_t coordinates =
+      checked.position_lines.size() + checked.normal_lines.size() + checked.texcoord_lines.size();
+  return kLoadBytesPerByte * file_bytes + kLoadBytesPerFace * checked.face_lines.size() +
+         kLoadBytesPerCorner * checked.corners + kLoadBytesPerCoordinate * coordinates +
+         kLoadBytesPerVertex * vertices;
+}
 
-// What loading holds at its peak, per face and per corner of the file's faces and per byte of
-// the file (docs/hardening.md, "OBJ meshes", measured): tinyobjloader's face records and
-// indices, the face list, the triangles and the mesh. Checked against the memory budget
-// before tinyobjloader parses anything, so that a file of many short faces is refused, not
-// loaded until the machine swaps.
-constexpr std::uint64_t kLoadBytesPerFace = 40, kLoadBytesPerCorner = 56, kLoadBytesPerByte = 2;
+// The vertices the first check counts on: one a position, at most one a corner.
+std::uint64_t expected_vertices(const ObjScan& checked) {
+  return std::min<std::uint64_t>(checked.position_lines.size(), checked.corners);
+}
 
-void check_load_memory(const std::string& path, std::size_t file_bytes, const ObjScan& scan) {
-  std::uint64_t corners = 0;
-  for (const std::uint32_t n : scan.face_sizes) corners += n;
-  const std::uint64_t faces = scan.face_sizes.size();
-  const std::uint64_t needed =
-      kLoadBytesPerByte * file_bytes + kLoadBytesPerFace * faces + kLoadBytesPerCorner * corners;
+// Refuses the file when `needed` is over the memory budget.
+void check_load_memory(const std::string& path, const ObjScan& checked, std::uint64_t needed) {
   const std::uint64_t budget = memory_budget();
   if (needed <= budget) return;
   throw InputError(path, "",
                    fmt::format("its {} faces ({} corners) need about {} to load, over the memory "
                                "budget of {}; use --memory-budget SIZE or a smaller mesh",
-                               faces, corners, byte_size_text(needed), byte_size_text(budget)));
+                               checked.face_lines.size(), checked.corners, byte_size_text(needed),
+                               byte_size_text(budget)));
 }
 
-// Reads, checks and parses the file; every face checked, in file order.
-void parse(const std::string& path, Parsed& out) {
-  std::string text = read_text(path, "OBJ");
-  out.scan = scan(text, path);
-  const ObjScan& checked = out.scan;
+// What the line check found that stops the file before tinyobjloader parses it.
+void check_scan(const std::string& path, std::size_t file_bytes, const ObjScan& checked) {
   if (!checked.has_content) throw InputError(path, "", "the file is empty");
   if (checked.face_lines.empty()) {
     std::vector<std::string> has;
@@ -569,107 +633,258 @@ void parse(const std::string& path, Parsed& out) {
                                                 list));
   }
 
-  check_load_memory(path, text.size(), checked);
-
-  // Triangulation is ours (polygon.h), so that tinyobjloader's faces are the file's faces.
-  out.library = MtlLibrary(fs::path(path).parent_path());
-  std::istringstream in(std::move(text));  // the stream takes the text: one copy, not two
-  std::string warnings, error;
-  const bool ok = tinyobj::LoadObj(&out.attrib, &out.shapes, &out.materials, &warnings, &error, &in,
-                                   &out.library, /*triangulate=*/false,
-                                   /*default_vcols_fallback=*/false);
-  if (out.library.error) throw *out.library.error;
-  if (!ok) {
-    const std::string first_line = error.substr(0, error.find('\n'));
-    throw InputError(path, place_from_tinyobj(error),
-                     "tinyobjloader cannot parse the file: " + first_line);
-  }
-  const tinyobj::attrib_t& attrib = out.attrib;
-  check_finite(attrib, checked, path);
-  const int position_count = int(attrib.vertices.size() / 3);
-  const int normal_count = int(attrib.normals.size() / 3);
-  const int texcoord_count = int(attrib.texcoords.size() / 2);
-
-  // The file's faces, with their corner counts from the scan (tinyobjloader's byte wraps past
-  // 255), and every corner's indices checked.
-  const auto inconsistent = [&] {
-    return InputError(path, "", "tinyobjloader returned other faces than the file has");
-  };
-  for (const tinyobj::shape_t& shape : out.shapes) {
-    const tinyobj::mesh_t& mesh = shape.mesh;
-    std::size_t offset = 0;
-    for (std::size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
-      const std::size_t face = out.faces.size();
-      if (face >= checked.face_sizes.size()) throw inconsistent();
-      const std::uint32_t count = checked.face_sizes[face];
-      if ((count & 0xFFu) != mesh.num_face_vertices[f] || offset + count > mesh.indices.size()) {
-        throw inconsistent();
-      }
-      const int material = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
-      out.faces.push_back({&mesh.indices[offset], count, material});
-      const std::string place = line_place(checked.face_lines[face]);
-      for (std::size_t c = 0; c < count; ++c) {
-        const tinyobj::index_t& index = mesh.indices[offset + c];
-        const auto out_of_range = [&](const char* what, int value, int available) {
-          throw InputError(path, place,
-                           fmt::format("face refers to {} {}, but the file defines only {}", what,
-                                       value + 1, available));
-        };
-        if (index.vertex_index < 0 || index.vertex_index >= position_count) {
-          out_of_range("vertex position", index.vertex_index, position_count);
-        }
-        // -1 is "none"; scan() keeps relative indices from resolving below that.
-        if (index.normal_index < -1 || index.normal_index >= normal_count) {
-          out_of_range("normal", index.normal_index, normal_count);
-        }
-        if (index.texcoord_index < -1 || index.texcoord_index >= texcoord_count) {
-          out_of_range("texture coordinate", index.texcoord_index, texcoord_count);
-        }
-        out.all_have_normals = out.all_have_normals && index.normal_index >= 0;
-      }
-      offset += count;
-    }
-    if (offset != mesh.indices.size()) throw inconsistent();
-  }
-  if (out.faces.size() != checked.face_sizes.size()) throw inconsistent();
+  check_load_memory(path, checked, load_memory(file_bytes, checked, expected_vertices(checked)));
+  if (checked.tinyobj_refusal) throw *checked.tinyobj_refusal;
 }
 
-// Builds one mesh per group; group_of[face] says which. Returns the faces that are not simple
-// polygons (ear clipping found no ear), by face index.
-std::vector<std::size_t> build(const Parsed& in, const std::vector<std::size_t>& group_of,
-                               std::vector<ObjGroup>& groups, const std::string& path) {
-  const tinyobj::attrib_t& attrib = in.attrib;
-  const int position_count = int(attrib.vertices.size() / 3);
-  const auto position = [&](int p) {
-    return vec3(attrib.vertices[3 * p], attrib.vertices[3 * p + 1], attrib.vertices[3 * p + 2]);
-  };
+struct CornerKey {
+  int position, normal, texcoord;
+  bool operator==(const CornerKey&) const = default;
+};
+struct CornerKeyHash {
+  std::size_t operator()(const CornerKey& k) const {
+    std::size_t h = std::size_t(k.position) * 0x9E3779B97F4A7C15ull;
+    h ^= std::size_t(k.normal) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h ^= std::size_t(k.texcoord) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+
+// One face corner as indices into the file's positions, texture coordinates and normals:
+// 0-based, -1 for none.
+struct Corner {
+  int position, normal, texcoord;
+};
+
+// An OBJ index as tinyobjloader's callback passes it (1-based, negative = relative to the
+// `count` defined so far, 0 = none) as LoadObj's fixIndex resolved it.
+int resolve_index(int raw, std::size_t count) {
+  if (raw > 0) return raw - 1;
+  if (raw < 0) return int(count) + raw;
+  return -1;
+}
+
+// The first word of a usemtl name as LoadObj read it (its parseString); the callback interface
+// passes the rest of the line.
+std::string first_word(const char* text) {
+  text += std::strspn(text, " \t");
+  return std::string(text, std::strcspn(text, " \t\r"));
+}
+
+// The meshes of an OBJ file, built face by face from tinyobjloader's callbacks: one group per
+// usemtl material in order of first use, or all faces in one group (`one_group`). A face is
+// triangulated and added to its group's mesh when tinyobjloader reports it, so that only the
+// meshes grow with the faces. A file whose faces refer to vertices defined after them (the line
+// check says so before parsing) keeps its faces' corners until the end and builds them then.
+class ObjBuilder {
+ public:
+  ObjBuilder(const std::string& path, std::size_t file_bytes, const ObjScan& checked,
+             MtlLibrary& library, bool one_group)
+      : path_(path),
+        file_bytes_(file_bytes),
+        scan_(checked),
+        library_(library),
+        one_group_(one_group),
+        vertices_checked_(expected_vertices(checked)) {
+    positions_.reserve(checked.position_lines.size());
+    normals_.reserve(checked.normal_lines.size());
+    texcoords_.reserve(checked.texcoord_lines.size());
+    if (one_group) add_group(-1);
+    if (checked.forward_reference) {
+      deferred_corners_.reserve(checked.corners);
+      deferred_faces_.reserve(checked.face_lines.size());
+    }
+  }
+
+  // Parses `text` (the file's) and builds the meshes; throws InputError naming the file and line.
+  void parse(std::string text) {
+    tinyobj::callback_t callbacks;
+    callbacks.vertex_cb = [](void* self, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z,
+                             tinyobj::real_t) {
+      static_cast<ObjBuilder*>(self)->add_coordinate(positions_of, vec3(x, y, z));
+    };
+    callbacks.normal_cb = [](void* self, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z) {
+      static_cast<ObjBuilder*>(self)->add_coordinate(normals_of, vec3(x, y, z));
+    };
+    callbacks.texcoord_cb = [](void* self, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t) {
+      static_cast<ObjBuilder*>(self)->add_coordinate(texcoords_of, vec2(x, y));
+    };
+    callbacks.index_cb = [](void* self, tinyobj::index_t* indices, int count) {
+      static_cast<ObjBuilder*>(self)->on_face(indices, count);
+    };
+    callbacks.usemtl_cb = [](void* self, const char* name, int) {
+      static_cast<ObjBuilder*>(self)->on_usemtl(name);
+    };
+    // Not mtllib_cb: tinyobjloader calls it with the address of its first material, which an
+    // mtllib of no materials does not have; the MaterialReader keeps the materials instead.
+    {
+      std::istringstream in(std::move(text));  // the stream takes the text: one copy, not two
+      std::string warnings, error;
+      const bool ok =
+          tinyobj::LoadObjWithCallback(in, callbacks, this, &library_, &warnings, &error);
+      library_.names = nullptr;  // tinyobjloader's map is gone
+      if (library_.error) throw *library_.error;
+      if (!ok) {
+        const std::string first_line = error.substr(0, error.find('\n'));
+        throw InputError(path_, place_from_tinyobj(error),
+                         "tinyobjloader cannot parse the file: " + first_line);
+      }
+    }  // the text is freed here
+    finish();
+  }
+
+  std::vector<ObjGroup> groups;
+  std::vector<std::size_t> not_simple;  // faces that are not simple polygons, by face index
+
+ private:
   struct GroupBuild {
     std::unordered_map<CornerKey, unsigned, CornerKeyHash> vertex_of;
     std::vector<int> position_of;  // OBJ position index of each mesh vertex
     std::vector<bool> needs_smooth_normal;
   };
-  std::vector<GroupBuild> builds(groups.size());
-  std::vector<glm::uvec3> position_triangles;  // every triangle in position indices
-  std::vector<std::size_t> not_simple;
-  std::vector<vec3> corner_positions;
-  std::vector<unsigned> corner_vertices;
+  struct DeferredFace {
+    std::uint32_t count;
+    int material;
+  };
 
-  const auto vertex = [&](std::size_t g, const tinyobj::index_t& index) {
-    GroupBuild& b = builds[g];
+  static constexpr int positions_of = 0, texcoords_of = 1, normals_of = 2;
+
+  InputError inconsistent() const {
+    return InputError(path_, "", "tinyobjloader returned other faces than the file has");
+  }
+
+  // A v, vt or vn; the first that is not finite (a number that overflows a float) is reported
+  // after parsing, as the line check cannot see it, and no face is built after it.
+  template <class V>
+  void add_coordinate(int kind, const V& value) {
+    std::size_t index = 0;
+    if constexpr (std::is_same_v<V, vec2>) {
+      texcoords_.push_back(value);
+      index = texcoords_.size() - 1;
+    } else {
+      std::vector<vec3>& list = kind == positions_of ? positions_ : normals_;
+      list.push_back(value);
+      index = list.size() - 1;
+    }
+    bool finite = true;
+    for (int i = 0; i < V::length(); ++i) finite = finite && std::isfinite(value[i]);
+    if (!finite && first_not_finite_[kind] < 0) {
+      first_not_finite_[kind] = std::ptrdiff_t(index);
+      failed_ = true;
+    }
+  }
+
+  int material_id(const std::string& name) const {
+    if (!library_.names) return -1;
+    const auto it = library_.names->find(name);
+    return it == library_.names->end() ? -1 : it->second;
+  }
+
+  void on_usemtl(const char* name) {
+    const std::size_t k = usemtl_count_++;
+    const int line = k < scan_.usemtl_reported.size() ? scan_.usemtl_reported[k] : INT_MAX;
+    // An unreported usemtl before this one has no face of its own.
+    while (next_unreported_ < scan_.usemtl_unreported.size() &&
+           scan_.usemtl_unreported[next_unreported_].line < line) {
+      ++next_unreported_;
+    }
+    material_ = material_id(first_word(name));
+  }
+
+  void on_face(const tinyobj::index_t* indices, int count) {
+    const std::size_t face = face_count_++;
+    if (face >= scan_.face_lines.size() || count < 3) throw inconsistent();
+    corner_count_ += std::uint64_t(count);
+    const int line = scan_.face_lines[face];
+    while (next_unreported_ < scan_.usemtl_unreported.size() &&
+           scan_.usemtl_unreported[next_unreported_].line < line) {
+      material_ = material_id(scan_.usemtl_unreported[next_unreported_].name);
+      ++next_unreported_;
+    }
+    corners_.clear();
+    for (int c = 0; c < count; ++c) {
+      const tinyobj::index_t& raw = indices[c];
+      corners_.push_back({resolve_index(raw.vertex_index, positions_.size()),
+                          resolve_index(raw.normal_index, normals_.size()),
+                          resolve_index(raw.texcoord_index, texcoords_.size())});
+    }
+    if (scan_.forward_reference) {
+      deferred_corners_.insert(deferred_corners_.end(), corners_.begin(), corners_.end());
+      deferred_faces_.push_back({std::uint32_t(count), material_});
+      return;
+    }
+    if (failed_) return;  // a coordinate that is not finite: reported after parsing
+    check_range(face, corners_.data(), corners_.size());  // never fails: no forward reference
+    add_face(face, corners_.data(), corners_.size(), material_);
+  }
+
+  // Every index of the face within what the file defines.
+  void check_range(std::size_t face, const Corner* corners, std::size_t count) const {
+    const std::string place = line_place(scan_.face_lines[face]);
+    const auto out_of_range = [&](const char* what, int value, std::size_t available) {
+      throw InputError(path_, place,
+                       fmt::format("face refers to {} {}, but the file defines only {}", what,
+                                   value + 1, available));
+    };
+    for (std::size_t c = 0; c < count; ++c) {
+      const Corner& corner = corners[c];
+      if (corner.position < 0 || std::size_t(corner.position) >= positions_.size()) {
+        out_of_range("vertex position", corner.position, positions_.size());
+      }
+      // -1 is "none"; the line check keeps relative indices from resolving below that.
+      if (corner.normal < -1 ||
+          (corner.normal >= 0 && std::size_t(corner.normal) >= normals_.size())) {
+        out_of_range("normal", corner.normal, normals_.size());
+      }
+      if (corner.texcoord < -1 ||
+          (corner.texcoord >= 0 && std::size_t(corner.texcoord) >= texcoords_.size())) {
+        out_of_range("texture coordinate", corner.texcoord, texcoords_.size());
+      }
+    }
+  }
+
+  std::size_t add_group(int material) {
+    ObjGroup group;
+    group.material = material;
+    if (material >= 0) group.material_name = library_.all_materials[std::size_t(material)].name;
+    // With one group, its size is known: n - 2 triangles a face of n corners.
+    if (one_group_ || (scan_.usemtl_reported.empty() && scan_.usemtl_unreported.empty())) {
+      const std::uint64_t triangles = scan_.corners - 2 * scan_.face_lines.size();
+      group.mesh.triangles.reserve(triangles);
+      group.faces.reserve(triangles);
+    }
+    groups.push_back(std::move(group));
+    builds_.emplace_back();
+    return groups.size() - 1;
+  }
+
+  std::size_t group_of(int material) {
+    if (one_group_) return 0;
+    const auto it = group_of_material_.find(material);
+    if (it != group_of_material_.end()) return it->second;
+    const std::size_t g = add_group(material);
+    group_of_material_.emplace(material, g);
+    return g;
+  }
+
+  unsigned vertex(std::size_t g, const Corner& corner) {
+    GroupBuild& b = builds_[g];
     Mesh& mesh = groups[g].mesh;
-    const CornerKey key{index.vertex_index, in.all_have_normals ? index.normal_index : -1,
-                        index.texcoord_index};
+    const bool with_normals = scan_.all_have_normals;
+    const CornerKey key{corner.position, with_normals ? corner.normal : -1, corner.texcoord};
     const auto [it, added] = b.vertex_of.try_emplace(key, unsigned(mesh.positions.size()));
     if (!added) return it->second;
-    const int p = index.vertex_index;
-    mesh.positions.push_back(position(p));
-    b.position_of.push_back(p);
+    // More vertices than the budget was checked for: checked again, every 64k of them.
+    if (++vertices_ > vertices_checked_ + 65535) {
+      vertices_checked_ = vertices_;
+      check_load_memory(path_, scan_, load_memory(file_bytes_, scan_, vertices_));
+    }
+    mesh.positions.push_back(positions_[std::size_t(corner.position)]);
+    b.position_of.push_back(corner.position);
     vec3 normal(0.0f, 0.0f, 1.0f);
     bool smooth = true;
-    if (in.all_have_normals) {
-      const int n = index.normal_index;
-      const vec3 file_normal(attrib.normals[3 * n], attrib.normals[3 * n + 1],
-                             attrib.normals[3 * n + 2]);
+    if (with_normals) {
+      const vec3 file_normal = normals_[std::size_t(corner.normal)];
       const float length = glm::length(file_normal);
       if (length > 0.0f && std::isfinite(length)) {
         normal = glm::normalize(file_normal / length);
@@ -678,140 +893,235 @@ std::vector<std::size_t> build(const Parsed& in, const std::vector<std::size_t>&
     }
     mesh.normals.push_back(normal);
     b.needs_smooth_normal.push_back(smooth);
-    const int t = index.texcoord_index;
-    mesh.texcoords.push_back(t >= 0 ? vec2(attrib.texcoords[2 * t], attrib.texcoords[2 * t + 1])
-                                    : vec2(0.0f));
+    any_smooth_ = any_smooth_ || smooth;
+    const int t = corner.texcoord;
+    mesh.texcoords.push_back(t >= 0 ? texcoords_[std::size_t(t)] : vec2(0.0f));
     return it->second;
-  };
+  }
 
-  for (std::size_t f = 0; f < in.faces.size(); ++f) {
-    const FaceRef& face = in.faces[f];
-    const std::size_t g = group_of[f];
-    corner_positions.clear();
-    for (std::uint32_t c = 0; c < face.count; ++c) {
-      corner_positions.push_back(position(face.corners[c].vertex_index));
+  // Triangulates face `face` and adds it to its group's mesh; adds its triangles' area-weighted
+  // normals to the smooth-normal sums of their positions, in file order, as compute_smooth_normals
+  // (mesh.h) does over the file's positions.
+  void add_face(std::size_t face, const Corner* corners, std::size_t count, int material) {
+    const std::size_t g = group_of(material);
+    corner_positions_.clear();
+    for (std::size_t c = 0; c < count; ++c) {
+      corner_positions_.push_back(positions_[std::size_t(corners[c].position)]);
     }
-    const PolygonTriangulation cut = triangulate_polygon(corner_positions);
-    if (!cut.simple) not_simple.push_back(f);
+    const PolygonTriangulation cut = triangulate_polygon(corner_positions_);
+    if (!cut.simple) not_simple.push_back(face);
     // The face's vertices in corner order (so vertices are numbered in the order the file's
     // corners first use them), then its triangles.
-    corner_vertices.clear();
-    for (std::uint32_t c = 0; c < face.count; ++c) {
-      corner_vertices.push_back(vertex(g, face.corners[c]));
-    }
+    corner_vertices_.clear();
+    for (std::size_t c = 0; c < count; ++c) corner_vertices_.push_back(vertex(g, corners[c]));
+    if (smooth_sums_.empty()) smooth_sums_.assign(scan_.position_lines.size(), glm::dvec3(0.0));
     for (const uvec3& t : cut.triangles) {
-      groups[g].mesh.triangles.emplace_back(corner_vertices[t.x], corner_vertices[t.y],
-                                            corner_vertices[t.z]);
-      groups[g].faces.push_back(std::uint32_t(f));
-      position_triangles.emplace_back(face.corners[t.x].vertex_index,
-                                      face.corners[t.y].vertex_index,
-                                      face.corners[t.z].vertex_index);
+      groups[g].mesh.triangles.emplace_back(corner_vertices_[t.x], corner_vertices_[t.y],
+                                            corner_vertices_[t.z]);
+      groups[g].faces.push_back(std::uint32_t(face));
+      const std::size_t a = std::size_t(corners[t.x].position);
+      const std::size_t b = std::size_t(corners[t.y].position);
+      const std::size_t c = std::size_t(corners[t.z].position);
+      if (a >= smooth_sums_.size() || b >= smooth_sums_.size() || c >= smooth_sums_.size()) {
+        throw inconsistent();
+      }
+      const glm::dvec3 p0(positions_[a]);
+      const glm::dvec3 p1(positions_[b]);
+      const glm::dvec3 p2(positions_[c]);
+      const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
+      if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) continue;
+      smooth_sums_[a] += n;
+      smooth_sums_[b] += n;
+      smooth_sums_[c] += n;
     }
   }
 
-  bool any_smooth = false;
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    if (groups[g].mesh.positions.size() > kMaxVertices) {
-      throw InputError(path, "",
-                       fmt::format("the mesh has {} distinct vertices; at most {} are supported",
-                                   groups[g].mesh.positions.size(), kMaxVertices));
+  // After parsing: the checks that need the whole file, the faces kept until now, the smooth
+  // normals.
+  void finish() {
+    if (face_count_ != scan_.face_lines.size() || corner_count_ != scan_.corners) {
+      throw inconsistent();
     }
-    for (const bool smooth : builds[g].needs_smooth_normal) any_smooth = any_smooth || smooth;
-  }
-  // Smooth normals over the OBJ's own positions and all its faces, then handed to the vertices
-  // that need one.
-  if (any_smooth) {
-    Mesh by_position;
-    by_position.positions.resize(position_count);
-    for (int p = 0; p < position_count; ++p) by_position.positions[p] = position(p);
-    by_position.triangles = std::move(position_triangles);
-    compute_smooth_normals(by_position);
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      for (std::size_t v = 0; v < groups[g].mesh.normals.size(); ++v) {
-        if (builds[g].needs_smooth_normal[v]) {
-          groups[g].mesh.normals[v] = by_position.normals[builds[g].position_of[v]];
+    // Coordinates that overflow a float (1e39) pass the text check and come out infinite.
+    const std::vector<int>* lines[3] = {&scan_.position_lines, &scan_.texcoord_lines,
+                                        &scan_.normal_lines};
+    static constexpr const char* kWhat[3] = {"a vertex coordinate", "a texture coordinate",
+                                             "a normal coordinate"};
+    for (const int kind : {positions_of, normals_of, texcoords_of}) {
+      const std::ptrdiff_t i = first_not_finite_[kind];
+      if (i < 0) continue;
+      const std::string place =
+          std::size_t(i) < lines[kind]->size() ? line_place((*lines[kind])[std::size_t(i)]) : "";
+      throw InputError(path_, place, fmt::format("{} is too large for a float", kWhat[kind]));
+    }
+    if (scan_.forward_reference) {
+      std::size_t offset = 0;
+      for (std::size_t f = 0; f < deferred_faces_.size(); ++f) {
+        check_range(f, &deferred_corners_[offset], deferred_faces_[f].count);
+        offset += deferred_faces_[f].count;
+      }
+      offset = 0;
+      for (std::size_t f = 0; f < deferred_faces_.size(); ++f) {
+        add_face(f, &deferred_corners_[offset], deferred_faces_[f].count,
+                 deferred_faces_[f].material);
+        offset += deferred_faces_[f].count;
+      }
+      std::vector<Corner>().swap(deferred_corners_);
+      std::vector<DeferredFace>().swap(deferred_faces_);
+    }
+    for (const ObjGroup& group : groups) {
+      if (group.mesh.positions.size() > kMaxVertices) {
+        throw InputError(path_, "",
+                         fmt::format("the mesh has {} distinct vertices; at most {} are supported",
+                                     group.mesh.positions.size(), kMaxVertices));
+      }
+    }
+    // Smooth normals over the OBJ's own positions and all its faces (the sums), then handed to
+    // the vertices that need one; normalized as compute_smooth_normals does.
+    if (any_smooth_) {
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        for (std::size_t v = 0; v < groups[g].mesh.normals.size(); ++v) {
+          if (!builds_[g].needs_smooth_normal[v]) continue;
+          const glm::dvec3& sum = smooth_sums_[std::size_t(builds_[g].position_of[v])];
+          const double length = glm::length(sum);
+          groups[g].mesh.normals[v] = length > 0.0 && std::isfinite(length)
+                                          ? glm::normalize(vec3(sum / length))
+                                          : vec3(0.0f, 0.0f, 1.0f);
         }
       }
     }
   }
-  return not_simple;
-}
 
-// "1-4, 9, 12-13" from sorted numbers.
-std::string ranges(const std::vector<int>& numbers, std::size_t at_most = 6) {
-  std::string s;
-  std::size_t shown = 0;
-  for (std::size_t i = 0; i < numbers.size();) {
-    std::size_t j = i;
-    while (j + 1 < numbers.size() && numbers[j + 1] == numbers[j] + 1) ++j;
-    if (shown == at_most) return s + ", ...";
-    s += (s.empty() ? "" : ", ") +
-         (i == j ? std::to_string(numbers[i]) : fmt::format("{}-{}", numbers[i], numbers[j]));
-    ++shown;
-    i = j + 1;
+  const std::string& path_;
+  const std::size_t file_bytes_;
+  const ObjScan& scan_;
+  MtlLibrary& library_;
+  const bool one_group_;
+  std::uint64_t vertices_ = 0;      // mesh vertices of all groups
+  std::uint64_t vertices_checked_;  // the vertices the memory budget was last checked for
+
+  std::vector<vec3> positions_, normals_;
+  std::vector<vec2> texcoords_;
+  std::ptrdiff_t first_not_finite_[3] = {-1, -1, -1};  // by kind: v, vt, vn
+  bool failed_ = false;
+
+  std::size_t face_count_ = 0;
+  std::uint64_t corner_count_ = 0;
+  int material_ = -1;  // tinyobjloader's material id of the faces now; -1 for none
+  std::size_t usemtl_count_ = 0, next_unreported_ = 0;
+
+  std::map<int, std::size_t> group_of_material_;
+  std::vector<GroupBuild> builds_;
+  std::vector<glm::dvec3> smooth_sums_;  // by OBJ position index
+  bool any_smooth_ = false;
+
+  std::vector<Corner> deferred_corners_;  // with forward references only: every face's corners
+  std::vector<DeferredFace> deferred_faces_;
+
+  std::vector<Corner> corners_;  // the face at hand (reused)
+  std::vector<vec3> corner_positions_;
+  std::vector<unsigned> corner_vertices_;
+};
+
+// "1-4, 9, 12-13" from increasing numbers, given one at a time: at most `at_most` ranges, then
+// ", ...".
+class RangeText {
+ public:
+  void add(int n) {
+    ++count_;
+    if (runs_ > 0 && n == last_ + 1) {
+      last_ = n;
+      return;
+    }
+    close();
+    ++runs_;
+    first_ = last_ = n;
   }
-  return s;
+  std::size_t count() const { return count_; }
+  std::string text() {
+    close();
+    return more_ ? text_ + ", ..." : text_;
+  }
+
+ private:
+  static constexpr std::size_t at_most_ = 6;
+  void close() {
+    if (runs_ == 0 || closed_ == runs_) return;
+    closed_ = runs_;
+    if (runs_ > at_most_) {
+      more_ = true;
+      return;
+    }
+    text_ += (text_.empty() ? "" : ", ") +
+             (first_ == last_ ? std::to_string(first_) : fmt::format("{}-{}", first_, last_));
+  }
+  std::size_t count_ = 0, runs_ = 0, closed_ = 0;
+  int first_ = 0, last_ = 0;
+  bool more_ = false;
+  std::string text_;
+};
+
+// Reads and checks the file, then parses it into its meshes (`groups`).
+void load(const std::string& path, ObjScan& checked, MtlLibrary& library,
+          std::vector<ObjGroup>& groups, std::vector<std::size_t>& not_simple, bool one_group) {
+  std::string text = read_text(path, "OBJ");
+  checked = scan(text, path);
+  check_scan(path, text.size(), checked);
+  ObjBuilder builder(path, text.size(), checked, library, one_group);
+  builder.parse(std::move(text));
+  groups = std::move(builder.groups);
+  not_simple = std::move(builder.not_simple);
 }
 
 }  // namespace
 
 ObjModel load_obj_model(const std::string& path) {
-  Parsed in;
-  parse(path, in);
-  const ObjScan& checked = in.scan;
+  ObjScan checked;
+  MtlLibrary library(fs::path(path).parent_path());
   ObjModel model;
-  model.face_count = in.faces.size();
-  model.face_lines = checked.face_lines;
+  std::vector<std::size_t> not_simple;
+  load(path, checked, library, model.groups, not_simple, /*one_group=*/false);
+  const std::size_t face_count = checked.face_lines.size();
+  model.face_count = face_count;
+  const std::vector<tinyobj::material_t>& materials = library.all_materials;
 
-  for (std::size_t i = 0; i < in.materials.size(); ++i) {
-    const std::string& source = i < in.library.sources.size() ? in.library.sources[i] : path;
-    model.materials.push_back(map_material(in.materials[i], source));
+  for (std::size_t i = 0; i < materials.size(); ++i) {
+    const std::string& source = i < library.sources.size() ? library.sources[i] : path;
+    model.materials.push_back(map_material(materials[i], source));
   }
 
-  // Groups: one per material id, in order of first use.
-  std::map<int, std::size_t> group_of_material;
-  std::vector<std::size_t> group_of(in.faces.size());
-  for (std::size_t f = 0; f < in.faces.size(); ++f) {
-    const int material = in.faces[f].material;
-    const auto [it, added] = group_of_material.try_emplace(material, model.groups.size());
-    if (added) {
-      ObjGroup group;
-      group.material = material;
-      if (material >= 0) group.material_name = in.materials[std::size_t(material)].name;
-      model.groups.push_back(std::move(group));
-    }
-    group_of[f] = it->second;
-  }
-  const std::vector<std::size_t> not_simple = build(in, group_of, model.groups, path);
   for (ObjGroup& group : model.groups) {
-    std::vector<int> faces, lines;
+    RangeText faces, lines;
+    bool first = true;
+    std::uint32_t last = 0;
     for (const std::uint32_t f : group.faces) {
-      if (faces.empty() || faces.back() != int(f)) {
-        faces.push_back(int(f));
-        lines.push_back(checked.face_lines[f]);
+      if (first || f != last) {
+        faces.add(int(f));
+        lines.add(checked.face_lines[f]);
+        first = false;
+        last = f;
       }
     }
     const std::string what = group.material >= 0 ? fmt::format("usemtl \"{}\"", group.material_name)
                                                  : std::string("no material");
     group.summary =
-        fmt::format("{}: face{} {} of {} (line{} {})", what, faces.size() == 1 ? "" : "s",
-                    ranges(faces), in.faces.size(), lines.size() == 1 ? "" : "s", ranges(lines));
+        fmt::format("{}: face{} {} of {} (line{} {})", what, faces.count() == 1 ? "" : "s",
+                    faces.text(), face_count, lines.count() == 1 ? "" : "s", lines.text());
   }
 
   // Warnings: what the file has that is not drawn, or not as written.
   std::vector<std::string>& w = model.warnings;
   for (const auto& [name, line] : checked.mtllib_lines) {
-    if (std::find(in.library.missing.begin(), in.library.missing.end(), name) !=
-        in.library.missing.end()) {
+    if (std::find(library.missing.begin(), library.missing.end(), name) != library.missing.end()) {
       w.push_back(
           fmt::format("line {}: mtllib \"{}\": file not found (looked in {}); its "
                       "materials are missing",
                       line, name, fs::path(path).parent_path().string()));
     }
   }
-  for (const std::string& warning : in.library.warnings) w.push_back(warning);
+  for (const std::string& warning : library.warnings) w.push_back(warning);
   std::map<std::string, int> defined;
-  for (std::size_t i = 0; i < in.materials.size(); ++i) defined.emplace(in.materials[i].name, 0);
+  for (std::size_t i = 0; i < materials.size(); ++i) defined.emplace(materials[i].name, 0);
   for (const auto& [name, line] : checked.usemtl_lines) {
     if (!defined.contains(name)) {
       w.push_back(fmt::format(
@@ -837,20 +1147,24 @@ ObjModel load_obj_model(const std::string& path) {
   if (!not_simple.empty()) {
     std::vector<int> lines;
     for (const std::size_t f : not_simple) lines.push_back(checked.face_lines[f]);
+    RangeText line_text;
+    for (const int line : lines) line_text.add(line);
     w.push_back(fmt::format(
         "{} {} not a simple polygon (crossing itself, or without area; "
         "line{} {}): triangulated anyway, {} triangles may overlap",
         not_simple.size(), not_simple.size() == 1 ? "face is" : "faces are",
-        lines.size() == 1 ? "" : "s", ranges(lines), not_simple.size() == 1 ? "its" : "their"));
+        lines.size() == 1 ? "" : "s", line_text.text(), not_simple.size() == 1 ? "its" : "their"));
   }
+  model.face_lines = std::move(checked.face_lines);
   return model;
 }
 
 Mesh load_obj(const std::string& path) {
-  Parsed in;
-  parse(path, in);
-  std::vector<ObjGroup> groups(1);
-  build(in, std::vector<std::size_t>(in.faces.size(), 0), groups, path);
+  ObjScan checked;
+  MtlLibrary library(fs::path(path).parent_path());
+  std::vector<ObjGroup> groups;
+  std::vector<std::size_t> not_simple;
+  load(path, checked, library, groups, not_simple, /*one_group=*/true);
   return std::move(groups[0].mesh);
 }
 
