@@ -2,10 +2,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <string>
 
 #include "common/error.h"
+#include "common/memory_budget.h"
 #include "common/obj_loader.h"
 #include "common/scene_loader.h"
 #include "tests/cli_support.h"
@@ -334,4 +336,188 @@ TEST_CASE("rayster info lists an OBJ's materials, what of each was used, and the
       dir, "raster \"" + data("scenes/obj_materials.json") + "\" --size 64x48 -o out.png");
   CHECK(render.exit_code == 0);
   CHECK_THAT(render.err, Contains("2 warnings about its OBJ and MTL files"));
+}
+
+// --- The mesh is the file's numbers, whatever the way tinyobjloader reports them
+// --------------------------------------------------------------------------
+
+namespace {
+
+// Writes `text` as `name` in `dir` and returns its path.
+std::string write_obj(const rayster::testing::TempDir& dir, const std::string& name,
+                      const std::string& text) {
+  std::ofstream(dir / name, std::ios::binary) << text;
+  return dir / name;
+}
+
+// The error message loading `path` gives ("" when it loads).
+std::string load_message(const std::string& path) {
+  try {
+    load_obj_model(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// Numbers that a float holds exactly, so that every value can be compared with ==.
+TEST_CASE("an OBJ mesh holds the file's positions, normals, uvs and corners exactly", "[obj]") {
+  const rayster::testing::TempDir dir("obj-exact");
+  const std::string path = write_obj(dir, "exact.obj",
+                                     "v 0.25 -1.5 3\n"
+                                     "v 1.5 -2.25 0.125\n"
+                                     "v -1 4 0.5\n"
+                                     "v 2 2 2\n"
+                                     "vt 0.25 0.75\n"
+                                     "vt 1 0.5 0.875\n"  // w is not kept
+                                     "vt 0.125\n"        // v defaults to 0
+                                     "vn 0 0 2\n"        // normalized
+                                     "vn -4 0 0\n"
+                                     "o first\n"
+                                     "g a b\n"
+                                     "s 1\n"
+                                     "f 1/1/1 2/2/1 3/3/2\n"
+                                     "g\n"
+                                     "s off\n"
+                                     // relative: p 1, 3, 4; vt 1, 3, 2; vn 1, 2, 1
+                                     "f -4/-3/-2 -2/-1/-1 -1/-2/-2\n");
+  for (const bool model : {false, true}) {
+    INFO("load_obj_model: " << model);
+    Mesh m;
+    if (model) {
+      ObjModel loaded = load_obj_model(path);
+      REQUIRE(loaded.groups.size() == 1);
+      CHECK(loaded.groups[0].material == -1);
+      CHECK(loaded.groups[0].faces == std::vector<std::uint32_t>{0, 1});
+      CHECK(loaded.face_lines == std::vector<int>{13, 16});
+      m = std::move(loaded.groups[0].mesh);
+    } else {
+      m = load_obj(path);
+    }
+    // One vertex per distinct (v, vn, vt) in order of first use: face 1 reuses corners 0 and 2.
+    CHECK(m.positions == std::vector<vec3>{{0.25f, -1.5f, 3.0f},
+                                           {1.5f, -2.25f, 0.125f},
+                                           {-1.0f, 4.0f, 0.5f},
+                                           {2.0f, 2.0f, 2.0f}});
+    CHECK(m.normals == std::vector<vec3>{{0, 0, 1}, {0, 0, 1}, {-1, 0, 0}, {0, 0, 1}});
+    CHECK(m.texcoords ==
+          std::vector<vec2>{{0.25f, 0.75f}, {1.0f, 0.5f}, {0.125f, 0.0f}, {1.0f, 0.5f}});
+    CHECK(m.triangles == std::vector<uvec3>{{0, 1, 2}, {0, 2, 3}});
+  }
+}
+
+TEST_CASE("an OBJ whose faces come before their vertices loads as if they came after", "[obj]") {
+  const rayster::testing::TempDir dir("obj-forward");
+  const std::string vertices = "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nvt 0.5 0.25\n";
+  const std::string faces = "f 1/1 2/1 3/1 4/1\nf 1 3 4\n";
+  const Mesh after = load_obj(write_obj(dir, "after.obj", vertices + faces));
+  const Mesh before = load_obj(write_obj(dir, "before.obj", faces + vertices));
+  CHECK(before.positions ==
+        std::vector<vec3>{
+            {0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {0, 0, 0}, {2, 2, 0}, {0, 2, 0}});
+  CHECK(before.texcoords ==
+        std::vector<vec2>{
+            {0.5f, 0.25f}, {0.5f, 0.25f}, {0.5f, 0.25f}, {0.5f, 0.25f}, {0, 0}, {0, 0}, {0, 0}});
+  CHECK(before.triangles == std::vector<uvec3>{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}});
+  // No file normals: smooth ones, +z for this flat square.
+  for (const vec3& n : before.normals) CHECK(n == vec3(0, 0, 1));
+  CHECK(after.positions == before.positions);
+  CHECK(after.normals == before.normals);
+  CHECK(after.texcoords == before.texcoords);
+  CHECK(after.triangles == before.triangles);
+  // An index past the last vertex is still refused at its face's line.
+  CHECK_THAT(load_message(write_obj(dir, "past.obj", "f 1 2 5\n" + vertices)),
+             Contains("past.obj: line 1: face refers to vertex position 5, but the file defines "
+                      "only 4"));
+}
+
+TEST_CASE("an OBJ's zero normal is replaced by the smooth one, the others kept", "[obj]") {
+  const rayster::testing::TempDir dir("obj-zero-normal");
+  const Mesh m = load_obj(write_obj(dir, "zero.obj",
+                                    "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                    "vn 0 0 0\nvn 0 -2 0\n"
+                                    "f 1//1 2//2 3//2\n"));
+  CHECK(m.normals == std::vector<vec3>{{0, 0, 1}, {0, -1, 0}, {0, -1, 0}});
+}
+
+// tinyobjloader's LoadObj took the first word after "usemtl" as the name, and also "usemtl"
+// alone and "usemtlNAME"; its callback interface reports neither of the last two.
+TEST_CASE("OBJ usemtl lines pick the materials LoadObj picked", "[obj]") {
+  const rayster::testing::TempDir dir("obj-usemtl");
+  std::ofstream(dir / "m.mtl") << "newmtl red\nKd 1 0 0\nnewmtl green\nKd 0 1 0\n"
+                                  "newmtl blue\nKd 0 0 1\n";
+  const ObjModel model = load_obj_model(write_obj(dir, "usemtl.obj",
+                                                  "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                                  "usemtl red\n"  // before mtllib: none
+                                                  "f 1 2 3\n"
+                                                  "mtllib m.mtl\n"
+                                                  "usemtl green and more words\n"
+                                                  "f 1 2 3\n"
+                                                  "usemtlblue\n"
+                                                  "f 1 2 3\n"
+                                                  "usemtl\n"
+                                                  "f 1 2 3\n"
+                                                  "usemtl  red\n"
+                                                  "f 1 2 3\n"
+                                                  "usemtl blue\n"
+                                                  "f 1 2 3\n"));
+  REQUIRE(model.materials.size() == 3);
+  REQUIRE(model.groups.size() == 4);
+  const auto check_group = [&](std::size_t g, int material, const std::string& name,
+                               std::vector<std::uint32_t> faces) {
+    INFO("group " << g);
+    CHECK(model.groups[g].material == material);
+    CHECK(model.groups[g].material_name == name);
+    CHECK(model.groups[g].faces == faces);
+  };
+  check_group(0, -1, "", {0, 3});
+  check_group(1, 1, "green", {1});
+  check_group(2, 2, "blue", {2, 5});
+  check_group(3, 0, "red", {4});
+}
+
+TEST_CASE("OBJ 'l', 'p' and 'vw' lines that tinyobjloader cannot parse are refused at their line",
+          "[obj]") {
+  const rayster::testing::TempDir dir("obj-refused-lines");
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  CHECK_THAT(
+      load_message(write_obj(dir, "l.obj", triangle + "l 0 1\n")),
+      Contains(
+          "l.obj: line 5: tinyobjloader cannot parse the file: Failed parse `l' line(e.g. zero "
+          "value for vertex index. line 5.)"));
+  CHECK_THAT(
+      load_message(write_obj(dir, "p.obj", triangle + "p 1\np 2 x\n")),
+      Contains(
+          "p.obj: line 6: tinyobjloader cannot parse the file: Failed parse `p' line(e.g. zero "
+          "value for vertex index. line 6.)"));
+  CHECK_THAT(load_message(write_obj(dir, "vw.obj", triangle + "vw 0 1 0.5\nvw 1 -1 0.5\n")),
+             Contains("vw.obj: line 6: tinyobjloader cannot parse the file: Failed parse `vw' "
+                      "line. joint_id is "
+                      "negative. line 6.)"));
+  // Lines and points that it reads are not drawn, and the faces load.
+  CHECK(load_message(write_obj(dir, "lp.obj", triangle + "l 1 2 3\np -1\nvw 0 1 0.5\n")) == "");
+}
+
+TEST_CASE("an OBJ whose vertices outgrow the first memory estimate is refused as they grow",
+          "[obj][hardening]") {
+  // Three positions but 100,000 texture coordinates, each face its own: 300,000 vertices where
+  // the check before parsing counts on three.
+  const rayster::testing::TempDir dir("obj-vertex-budget");
+  std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  for (int i = 0; i < 100000; ++i) text += "vt 0.5 0.5\n";
+  for (int i = 1; i <= 100000; ++i) {
+    const std::string t = std::to_string(i);
+    text += "f 1/" + t + " 2/" + t + " 3/" + t + "\n";
+  }
+  const std::string path = write_obj(dir, "seams.obj", text);
+  set_memory_budget(std::uint64_t(32) << 20);
+  const std::string refused = load_message(path);
+  set_memory_budget(std::uint64_t(64) << 20);
+  const std::string loaded = load_message(path);
+  set_memory_budget(default_memory_budget());
+  CHECK_THAT(refused, Contains("seams.obj: its 100000 faces (300000 corners) need about"));
+  CHECK_THAT(refused, Contains("over the memory budget of 32.0 MiB"));
+  CHECK(loaded == "");
 }
