@@ -847,14 +847,24 @@ class ObjBuilder {
     ObjGroup group;
     group.material = material;
     if (material >= 0) group.material_name = library_.all_materials[std::size_t(material)].name;
-    // With one group, its size is known: n - 2 triangles a face of n corners.
+    GroupBuild build;
+    // With one group, its size is known: n - 2 triangles a face of n corners, and about one
+    // vertex a position (the memory estimate's count), so that the vectors do not grow by
+    // doubling, holding the old and the new storage at once.
     if (one_group_ || (scan_.usemtl_reported.empty() && scan_.usemtl_unreported.empty())) {
       const std::uint64_t triangles = scan_.corners - 2 * scan_.face_lines.size();
       group.mesh.triangles.reserve(triangles);
       group.faces.reserve(triangles);
+      const std::uint64_t vertices = expected_vertices(scan_);
+      group.mesh.positions.reserve(vertices);
+      group.mesh.normals.reserve(vertices);
+      group.mesh.texcoords.reserve(vertices);
+      build.vertex_of.reserve(vertices);
+      build.position_of.reserve(vertices);
+      build.needs_smooth_normal.reserve(vertices);
     }
     groups.push_back(std::move(group));
-    builds_.emplace_back();
+    builds_.push_back(std::move(build));
     return groups.size() - 1;
   }
 
