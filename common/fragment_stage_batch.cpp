@@ -316,7 +316,7 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
   const vec4 background(frame.scene->image.background, 0.0f);
   // The tile is assembled in cache (one per thread, reused) and then stored in one go.
   static thread_local FramebufferTile out;
-  out.reset(tile);
+  out.reset(tile, background);
   const bool aovs = fb.has_aovs();
   BatchShader shader(frame, out, aovs);
   const int width = tile.width();
@@ -324,9 +324,14 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
     const std::size_t row = hits.index(tile.x0, y);
     const std::int32_t* object = hits.object.data() + row;
     const std::size_t row_start = out.index(tile.x0, y);
-    // The row as spans of pixels that see the same object (or the background).
+    // The row as spans of pixels that see the same object (or the background). A row that
+    // is all background is only marked: store_tile stores the background's values there.
     for (int x = 0; x < width;) {
       const int end = span_end(object, x, width);
+      if (end - x == width && object[x] == kBackground) {
+        out.set_background_row(y);
+        break;
+      }
       if (object[x] != kBackground) {
         shader.add_span(hits, row + std::size_t(x), end - x, std::uint32_t(row_start + x));
       } else {

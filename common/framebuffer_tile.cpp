@@ -49,22 +49,42 @@ void fence_streaming_stores() {
 void fence_streaming_stores() {}
 #endif
 
+// The rows of colour (or N) of tile `t` to `to`, as store_rows, each from `from` or, where the
+// tile marks the row as background, from `background` (one row of the background's values).
+template <class T>
+void store_shaded_rows(const T* from, const T* background, const FramebufferTile& t, T* to,
+                       int width) {
+  const Tile& tile = t.tile;
+  const std::size_t w = std::size_t(tile.width());
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    const std::size_t row = std::size_t(y - tile.y0);
+    stream_copy(to + std::size_t(y) * std::size_t(width) + std::size_t(tile.x0),
+                t.background_row[row] ? background : from + row * w, w * sizeof(T));
+  }
+}
+
 }  // namespace
 
-void FramebufferTile::reset(const Tile& t) {
+void FramebufferTile::reset(const Tile& t, vec4 background) {
   tile = t;
   const std::size_t n = std::size_t(t.width()) * std::size_t(t.height());
-  if (color.size() >= n) return;
-  color.resize(n);
-  normal.resize(n);
+  if (color.size() < n) {
+    color.resize(n);
+    normal.resize(n);
+  }
+  background_row.assign(std::size_t(t.height()), 0);
+  const std::size_t w = std::size_t(t.width());
+  if (background_color.size() < w || background_color[0] != background) {
+    background_color.assign(std::max(w, background_color.size()), background);
+    background_normal.assign(background_color.size(), vec3(0.0f));
+  }
 }
 
 void store_tile(const FramebufferTile& t, const HitBuffer& hits, Framebuffer& fb) {
   const Tile& tile = t.tile;
-  const std::size_t w = std::size_t(tile.width());
-  store_rows(t.color.data(), w, tile, fb.color.data(), fb.width);
+  store_shaded_rows(t.color.data(), t.background_color.data(), t, fb.color.data(), fb.width);
   if (!fb.has_aovs()) return fence_streaming_stores();
-  store_rows(t.normal.data(), w, tile, fb.normal.data(), fb.width);
+  store_shaded_rows(t.normal.data(), t.background_normal.data(), t, fb.normal.data(), fb.width);
   // Z, objectID and primID: the hits' depth, object and prim.
   const std::size_t first = hits.index(tile.x0, tile.y0), pitch = std::size_t(hits.width);
   store_rows(hits.depth.data() + first, pitch, tile, fb.z.data(), fb.width);

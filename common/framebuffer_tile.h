@@ -31,18 +31,30 @@ struct FramebufferTile {
   // Framebuffer.
   std::vector<vec4> color;
   std::vector<vec3> normal;
+  // Per row of the tile: 1 if every pixel of it sees the background. Such a row's colour and N
+  // are not written to `color` and `normal`; store_tile stores the background's values there
+  // (a tile of sky is then never assembled, only streamed out).
+  std::vector<std::uint8_t> background_row;
 
-  // Makes room for `t` (keeping the capacity: no allocation once the largest tile is seen).
-  // The contents are left as they were: every pixel must be written before store_tile.
-  void reset(const Tile& t);
+  // Makes room for `t` (keeping the capacity: no allocation once the largest tile is seen),
+  // with no row marked as background. The contents are left as they were: every pixel of a
+  // row not marked must be written before store_tile.
+  void reset(const Tile& t, vec4 background);
   std::size_t index(int x, int y) const {
     return std::size_t(y - tile.y0) * std::size_t(tile.width()) + std::size_t(x - tile.x0);
   }
+  // Marks row y (image coordinates) as all background.
+  void set_background_row(int y) { background_row[std::size_t(y - tile.y0)] = 1; }
+
+  // A row of the background's colour and of N's empty value (0, 0, 0), the source of the
+  // rows marked as background.
+  std::vector<vec4> background_color;
+  std::vector<vec3> background_normal;
 };
 
 // Copies every AOV of the tile that `fb` holds (all, or the colour only) to its place in `fb`:
-// colour and N from `t`, Z, objectID and primID from `hits`, the tile's hits (its own buffer
-// or the image's).
+// colour and N from `t` (the background's for the rows it marks), Z, objectID and primID from
+// `hits`, the tile's hits (its own buffer or the image's).
 void store_tile(const FramebufferTile& t, const HitBuffer& hits, Framebuffer& fb);
 // Copies the hits of `from` (a tile's) to their place in `to` (the image's).
 void store_hits(const HitBuffer& from, HitBuffer& to);
