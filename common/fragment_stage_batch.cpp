@@ -39,7 +39,7 @@ class BatchShader {
   static constexpr int kFragmentBlock = 16;  // neighbouring fragments blended together
   static constexpr std::int32_t kVaryingFloats = sizeof(Varyings) / sizeof(float);
   // Varyings is two halves of 8 floats, p_eye n_eye uv and color color_back, each blended
-  // whole (add_each), and each float k of it has its array in the batch (rows_[k]).
+  // whole (add_each), and each float k of it has its array in the batch (Slot::rows[k]).
   static constexpr int kHalf = 8;
   static_assert(offsetof(Varyings, n_eye) == 3 * sizeof(float) &&
                     offsetof(Varyings, uv) == 6 * sizeof(float) &&
@@ -50,12 +50,14 @@ class BatchShader {
 
   BatchShader(const Frame& frame, FramebufferTile& out, bool aovs)
       : frame_(frame), aovs_(aovs), color_(out.color.data()), normal_(out.normal.data()) {
-    FragmentBatch& b = batch_;
-    float* const rows[kVaryingFloats] = {
-        b.p_eye[0],      b.p_eye[1],      b.p_eye[2],      b.n_eye[0],     b.n_eye[1], b.n_eye[2],
-        b.uv[0],         b.uv[1],         b.color[0],      b.color[1],     b.color[2], b.color[3],
-        b.color_back[0], b.color_back[1], b.color_back[2], b.color_back[3]};
-    std::copy_n(rows, kVaryingFloats, rows_);
+    for (Slot& slot : slots_) {
+      FragmentBatch& b = slot.batch;
+      float* const rows[kVaryingFloats] = {
+          b.p_eye[0],      b.p_eye[1],      b.p_eye[2],      b.n_eye[0],     b.n_eye[1], b.n_eye[2],
+          b.uv[0],         b.uv[1],         b.color[0],      b.color[1],     b.color[2], b.color[3],
+          b.color_back[0], b.color_back[1], b.color_back[2], b.color_back[3]};
+      std::copy_n(rows, kVaryingFloats, slot.rows);
+    }
   }
   BatchShader(const BatchShader&) = delete;
   BatchShader& operator=(const BatchShader&) = delete;
@@ -66,43 +68,70 @@ class BatchShader {
                                        std::uint32_t pixel) {
     const std::int32_t object = hits.object[h];
     while (n > 0) {
-      if (object != object_ || batch_.full()) start_batch(object);
-      const int m = std::min(n, kBatchSize - batch_.count);
+      if (object != s_->object || s_->batch.full()) select_batch(object);
+      const int m = std::min(n, kBatchSize - s_->batch.count);
       collect(hits, h, m, pixel);
       h += std::size_t(m), n -= m, pixel += std::uint32_t(m);
     }
   }
 
-  // Runs the fragment shader on the fragments collected so far and writes their AOVs.
+  // Shades and writes every batch's fragments collected so far.
+  [[gnu::always_inline]] void flush_all() {
+    for (Slot& slot : slots_) {
+      s_ = &slot;
+      flush();
+    }
+  }
+
+ private:
+  // Makes the batch of `id` current: the one being collected for it, if any (shaded first if
+  // full), else the least recently used one, shaded and started anew for `id`.
+  void select_batch(std::int32_t id) {
+    Slot* victim = &slots_[0];
+    for (Slot& slot : slots_) {
+      if (slot.object == id)
+        victim = &slot;
+      else if (victim->object != id && slot.last_use < victim->last_use)
+        victim = &slot;
+    }
+    s_ = victim;
+    s_->last_use = ++uses_;
+    if (s_->object != id) {
+      start_batch(id);
+    } else if (s_->batch.full()) {
+      flush();
+    }
+  }
+
+  // Runs the fragment shader on the current batch's fragments and writes their AOVs.
   [[gnu::always_inline]] void flush() {
-    const int n = batch_.count;
+    const int n = s_->batch.count;
     if (n == 0) return;
-    run_fragment_shader(frame_.options.shading, batch_, batch_.object->uniforms);
+    run_fragment_shader(frame_.options.shading, s_->batch, s_->batch.object->uniforms);
     // The fragments were added in scan order, so their pixels increase; when they are a run
     // of consecutive pixels (a row or tile covered by one object) the AOVs are written with
     // plain contiguous stores.
-    const std::uint32_t first = batch_.pixel[0];
-    if (batch_.pixel[n - 1] - first == std::uint32_t(n - 1)) {
+    const std::uint32_t first = s_->batch.pixel[0];
+    if (s_->batch.pixel[n - 1] - first == std::uint32_t(n - 1)) {
       write_run(n, first);
     } else {
       write_scattered(n);
     }
-    batch_.count = 0;
+    s_->batch.count = 0;
   }
 
- private:
   void start_batch(std::int32_t id) {
     flush();
     const ShadedObject& o = frame_.objects[std::size_t(id)];
-    object_ = id;
-    batch_.object = &o;
-    triangle_vertices_ = reinterpret_cast<const std::int32_t*>(o.object->mesh.triangles.data());
-    varying_floats_ = reinterpret_cast<const float*>(o.varyings.data());
-    facing_ = o.triangles.data();
-    read_ = varyings_read(frame_.options.shading, o.uniforms, aovs_);
-    reads_half_[0] = read_.p_eye || read_.n_eye || read_.uv;
-    reads_half_[1] = read_.color || read_.color_back;
-    batch_.normal_aov = aovs_;
+    s_->object = id;
+    s_->batch.object = &o;
+    s_->triangle_vertices = reinterpret_cast<const std::int32_t*>(o.object->mesh.triangles.data());
+    s_->varying_floats = reinterpret_cast<const float*>(o.varyings.data());
+    s_->facing = o.triangles.data();
+    s_->read = varyings_read(frame_.options.shading, o.uniforms, aovs_);
+    s_->reads_half[0] = s_->read.p_eye || s_->read.n_eye || s_->read.uv;
+    s_->reads_half[1] = s_->read.color || s_->read.color_back;
+    s_->batch.normal_aov = aovs_;
   }
 
   // The shader's outputs, fragment i to pixel first + i. (The other AOVs are the hits':
@@ -111,7 +140,7 @@ class BatchShader {
     // (__restrict: the tile's arrays and the batch's never overlap.)
     vec4* __restrict color = color_ + first;
     vec3* __restrict normal = normal_ + first;
-    const FragmentBatch& b = batch_;
+    const FragmentBatch& b = s_->batch;
     for (int i = 0; i < n; ++i) {
       color[i] = vec4(b.out_color[0][i], b.out_color[1][i], b.out_color[2][i], b.out_color[3][i]);
     }
@@ -119,9 +148,9 @@ class BatchShader {
     for (int i = 0; i < n; ++i) normal[i] = vec3(b.out_n[0][i], b.out_n[1][i], b.out_n[2][i]);
   }
 
-  // The same, fragment i to pixel batch_.pixel[i].
+  // The same, fragment i to pixel batch.pixel[i].
   [[gnu::always_inline]] void write_scattered(int n) {
-    const FragmentBatch& b = batch_;
+    const FragmentBatch& b = s_->batch;
     for (int i = 0; i < n; ++i) {
       const std::uint32_t p = b.pixel[i];
       color_[p] = vec4(b.out_color[0][i], b.out_color[1][i], b.out_color[2][i], b.out_color[3][i]);
@@ -137,7 +166,7 @@ class BatchShader {
   // (finding out which pixels share a triangle would be a branch per pixel).
   [[gnu::always_inline]] void collect(const HitBuffer& hits, std::size_t h, int m,
                                       std::uint32_t pixel) {
-    FragmentBatch& b = batch_;
+    FragmentBatch& b = s_->batch;
     for (int j = 0; j < m; j += kFragmentBlock) {
       const int n = std::min(kFragmentBlock, m - j), i = b.count + j;
       const std::int32_t* prim = hits.prim.data() + h + std::size_t(j);
@@ -156,13 +185,14 @@ class BatchShader {
   // A block of kFragmentBlock fragments from i on, all on triangle `prim`.
   [[gnu::always_inline]] void add_block_on(std::int32_t prim, int i, const float* w1,
                                            const float* w2) {
-    FragmentBatch& b = batch_;
-    const std::int32_t front = !read_.facing || facing_[std::size_t(prim)].front_facing ? 1 : 0;
+    FragmentBatch& b = s_->batch;
+    const std::int32_t front =
+        !s_->read.facing || s_->facing[std::size_t(prim)].front_facing ? 1 : 0;
     std::fill_n(b.front + i, kFragmentBlock, front);
-    const std::int32_t* t = triangle_vertices_ + 3 * prim;
-    const float* v0 = varying_floats_ + kVaryingFloats * std::ptrdiff_t(t[0]);  // their varyings
-    const float* v1 = varying_floats_ + kVaryingFloats * std::ptrdiff_t(t[1]);
-    const float* v2 = varying_floats_ + kVaryingFloats * std::ptrdiff_t(t[2]);
+    const std::int32_t* t = s_->triangle_vertices + 3 * prim;
+    const float* v0 = s_->varying_floats + kVaryingFloats * std::ptrdiff_t(t[0]);  // their varyings
+    const float* v1 = s_->varying_floats + kVaryingFloats * std::ptrdiff_t(t[1]);
+    const float* v2 = s_->varying_floats + kVaryingFloats * std::ptrdiff_t(t[2]);
     // fragment_inputs' interpolation, for the varyings the program reads.
     for_each_read([&](auto& arrays, std::size_t offset) {
       const std::size_t o = offset / sizeof(float);
@@ -177,14 +207,15 @@ class BatchShader {
   // every float of every vertex on its own (a gather).
   [[gnu::always_inline]] void add_each(const std::int32_t* prim, int i, int n, const float* w1,
                                        const float* w2) {
-    FragmentBatch& b = batch_;
+    FragmentBatch& b = s_->batch;
     for (int j = 0; j < n; ++j) {
-      b.front[i + j] = !read_.facing || facing_[std::size_t(prim[j])].front_facing ? 1 : 0;
+      b.front[i + j] = !s_->read.facing || s_->facing[std::size_t(prim[j])].front_facing ? 1 : 0;
     }
     for (int half = 0; half < 2; ++half) {
-      if (!reads_half_[half]) continue;
-      blend_each(triangle_vertices_, varying_floats_ + kHalf * half, prim, w1, w2, n, blended_);
-      float* const* rows = rows_ + kHalf * half;
+      if (!s_->reads_half[half]) continue;
+      blend_each(s_->triangle_vertices, s_->varying_floats + kHalf * half, prim, w1, w2, n,
+                 blended_);
+      float* const* rows = s_->rows + kHalf * half;
       if (n == kFragmentBlock) {
         transpose_8x8(blended_, rows, i);
         transpose_8x8(blended_ + kHalf * 8, rows, i + 8);
@@ -199,12 +230,12 @@ class BatchShader {
   // offset in Varyings in bytes.
   template <class F>
   [[gnu::always_inline]] void for_each_read(F&& f) {
-    FragmentBatch& b = batch_;
-    if (read_.p_eye) f(b.p_eye, offsetof(Varyings, p_eye));
-    if (read_.n_eye) f(b.n_eye, offsetof(Varyings, n_eye));
-    if (read_.uv) f(b.uv, offsetof(Varyings, uv));
-    if (read_.color) f(b.color, offsetof(Varyings, color));
-    if (read_.color_back) f(b.color_back, offsetof(Varyings, color_back));
+    FragmentBatch& b = s_->batch;
+    if (s_->read.p_eye) f(b.p_eye, offsetof(Varyings, p_eye));
+    if (s_->read.n_eye) f(b.n_eye, offsetof(Varyings, n_eye));
+    if (s_->read.uv) f(b.uv, offsetof(Varyings, uv));
+    if (s_->read.color) f(b.color, offsetof(Varyings, color));
+    if (s_->read.color_back) f(b.color_back, offsetof(Varyings, color_back));
   }
 
   // Where n fragments go and which triangles they are on: pixels from `pixel` on, and the
@@ -268,19 +299,28 @@ class BatchShader {
   // The tile's shaded AOVs (indexed by FramebufferTile::index).
   vec4* color_;
   vec3* normal_;
-  // The batch and what it is of.
-  FragmentBatch batch_;
-  std::int32_t object_ = kBackground;  // the objectID of the batch
-  // The object's triangles as a flat array of vertex indices, and its vertices' varyings as a
-  // flat array of floats (Varyings is 16 floats, no padding).
-  const std::int32_t* triangle_vertices_ = nullptr;
-  const float* varying_floats_ = nullptr;
-  bool reads_half_[2] = {false, false};  // the program reads a varying of this half
-  float* rows_[kVaryingFloats];          // the batch's array of each float of Varyings
+  // A batch and what it is of. A tile's rows cross several objects (the floor, the teapot,
+  // the floor again): a batch per object, kept while other objects' fragments are collected,
+  // so that each is shaded full rather than cut at every change of object.
+  struct Slot {
+    FragmentBatch batch;
+    std::int32_t object = kBackground;  // the objectID of the batch
+    // The object's triangles as a flat array of vertex indices, and its vertices' varyings as
+    // a flat array of floats (Varyings is 16 floats, no padding).
+    const std::int32_t* triangle_vertices = nullptr;
+    const float* varying_floats = nullptr;
+    bool reads_half[2] = {false, false};  // the program reads a varying of this half
+    float* rows[kVaryingFloats];          // the batch's array of each float of Varyings
+    const TriangleOut* facing = nullptr;
+    VaryingsRead read;
+    unsigned last_use = 0;  // when it was last made current (uses_)
+  };
+  static constexpr int kBatches = 4;
+  Slot slots_[kBatches];
+  Slot* s_ = slots_;  // the current batch
+  unsigned uses_ = 0;
   alignas(
       64) float blended_[kFragmentBlock * kHalf];  // a block's blended half, fragment by fragment
-  const TriangleOut* facing_ = nullptr;
-  VaryingsRead read_;
 };
 
 // The end of the span of pixels from x on (of a row `width` long) that see object[x]: 16 pixels
@@ -340,7 +380,7 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
       x = end;
     }
   }
-  shader.flush();
+  shader.flush_all();
   store_tile(out, hits, fb);
 }
 
