@@ -8,7 +8,8 @@
 #   fragment_stage_batch.cpp  blends a whole vertex half (8 floats) at a time and transposes blocks
 #                        of them with 8-lane shuffles (a block of fragments on many
 #                        triangles), and blends 16 fragments at a time (a block on one)
-#   rasterize.cpp        compares 8 doubles at a time (the edge functions of a block of pixels)
+#   rasterize.cpp        compares 16 floats at a time (the depth test along a row's span)
+#   zbuffer.cpp          divides 8 doubles at a time (resolve_tile's blocks of pixels)
 #
 #   cmake -DOBJECTS=a.o|b.o|... -DOBJDUMP=objdump -DNM=nm -P check_vectorized.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -52,4 +53,5 @@ expect(fragment_stage_batch.cpp ${OBJDUMP} "${shade_tile_v4}" "vunpcklps[^\n]*%y
        "the fragment stage's transposition (transpose_8x8)")
 expect(fragment_stage_batch.cpp ${OBJDUMP} "${shade_tile_v4}" "vmulps[^\n]*%zmm"
        "the fragment stage's blend of a block on one triangle (blend_one)")
-expect(rasterize.cpp ${OBJDUMP} "-d" "vcmp[a-z]*pd[^\n]*%zmm" "the rasterizer's inner loop")
+expect(rasterize.cpp ${OBJDUMP} "-d" "vcmp[a-z]*ps[^\n]*%zmm" "the rasterizer's inner loop")
+expect(zbuffer.cpp ${OBJDUMP} "-d" "vdivpd[^\n]*%zmm" "the resolve of a block of pixels")
