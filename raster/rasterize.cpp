@@ -217,28 +217,36 @@ template <bool kDepthTest, bool kCount>
 
 // reference.cpp's "for every pixel in A" over the rows ly0..ly1 and columns lx0..lx1 of the
 // tile (the triangle's box within it): the same edge values and z as plane_at_pixel.
+//
+// A narrow triangle (at most kPixelBlock columns; most of a dense mesh's): one block per row,
+// the same columns in every row (from lx0, moved left where they would pass the tile's right
+// edge).
 template <bool kDepthTest, bool kCount>
-[[gnu::always_inline]] inline void rasterize_rows(const PixelPlanes& p, int lx0, int lx1, int ly0,
-                                                  int ly1, std::int32_t id, TileState& st) {
+[[gnu::always_inline]] inline void narrow_rows(const PixelPlanes& p, int lx0, int lx1, int ly0,
+                                               int ly1, std::int32_t id, TileState& st) {
+  const TriangleInTile s{
+      p.dedx[0],  p.dedx[1], p.dedx[2], p.dzdx, p.owns_ties[0], p.owns_ties[1], p.owns_ties[2],
+      st.tile.x0, lx0,       lx1,       id};
+  const int ty0 = st.tile.y0;
+  const int col0 = std::min(lx0, TileState::kSide - kPixelBlock);
+  for (int ly = ly0; ly <= ly1; ++ly) {
+    const int i = ly * TileState::kSide + col0;
+    pixel_block<kDepthTest, kCount>(s, row_values(p, ty0 + ly), col0, st.depth + i, st.winner + i,
+                                    st.coverage + i);
+  }
+}
+
+// A wider triangle: in each row, the exact span of columns whose centres it covers (the fill
+// rule's verdicts, found from a guess per edge; kRowBlock rows at a time), then the span's
+// pixels with the depth test alone.
+template <bool kDepthTest, bool kCount>
+[[gnu::always_inline]] inline void wide_rows(const PixelPlanes& p, int lx0, int lx1, int ly0,
+                                             int ly1, std::int32_t id, TileState& st) {
   const TriangleInTile s{
       p.dedx[0],  p.dedx[1], p.dedx[2], p.dzdx, p.owns_ties[0], p.owns_ties[1], p.owns_ties[2],
       st.tile.x0, lx0,       lx1,       id};
   const auto at = [](int ly, int lx) { return ly * TileState::kSide + lx; };
   const int ty0 = st.tile.y0;
-  if (lx1 - lx0 < kPixelBlock) {
-    // A narrow triangle (most of a dense mesh's): one block per row, the same columns in every
-    // row (from lx0, moved left where they would pass the tile's right edge).
-    const int col0 = std::min(lx0, TileState::kSide - kPixelBlock);
-    for (int ly = ly0; ly <= ly1; ++ly) {
-      const int i = at(ly, col0);
-      pixel_block<kDepthTest, kCount>(s, row_values(p, ty0 + ly), col0, st.depth + i, st.winner + i,
-                                      st.coverage + i);
-    }
-    return;
-  }
-  // A wide triangle: in each row, the exact span of columns whose centres it covers (the
-  // fill rule's verdicts, found from a guess per edge; kRowBlock rows at a time), then the
-  // span's 8-pixel blocks with the depth test alone.
   const SpanGuess g = span_guess(p, s.tile_x0, lx0, lx1);
   for (int ly = ly0; ly <= ly1; ly += kRowBlock) {
     RowSpans spans;
@@ -260,6 +268,24 @@ template <bool kDepthTest, bool kCount>
   }
 }
 
+// The wide path, a function of its own: inlined into rasterize_in_tile, its stack frame and
+// saved registers were paid by every narrow triangle too.
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), gnu::noinline]] void
+rasterize_wide(const PixelPlanes& p, int lx0, int lx1, int ly0, int ly1, std::int32_t id,
+               TileState& st, bool depth_test, bool count_coverage) {
+  if (depth_test) {
+    if (count_coverage)
+      wide_rows<true, true>(p, lx0, lx1, ly0, ly1, id, st);
+    else
+      wide_rows<true, false>(p, lx0, lx1, ly0, ly1, id, st);
+  } else {
+    if (count_coverage)
+      wide_rows<false, true>(p, lx0, lx1, ly0, ly1, id, st);
+    else
+      wide_rows<false, false>(p, lx0, lx1, ly0, ly1, id, st);
+  }
+}
+
 }  // namespace
 
 [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void rasterize_in_tile(
@@ -271,16 +297,20 @@ template <bool kDepthTest, bool kCount>
   if (x0 > x1 || y0 > y1) return;
   const PixelPlanes p = pixel_planes(s);
   const int lx0 = x0 - t.x0, lx1 = x1 - t.x0, ly0 = y0 - t.y0, ly1 = y1 - t.y0;
+  if (lx1 - lx0 >= kPixelBlock) {
+    rasterize_wide(p, lx0, lx1, ly0, ly1, id, st, options.depth_test, options.count_coverage);
+    return;
+  }
   if (options.depth_test) {
     if (options.count_coverage)
-      rasterize_rows<true, true>(p, lx0, lx1, ly0, ly1, id, st);
+      narrow_rows<true, true>(p, lx0, lx1, ly0, ly1, id, st);
     else
-      rasterize_rows<true, false>(p, lx0, lx1, ly0, ly1, id, st);
+      narrow_rows<true, false>(p, lx0, lx1, ly0, ly1, id, st);
   } else {
     if (options.count_coverage)
-      rasterize_rows<false, true>(p, lx0, lx1, ly0, ly1, id, st);
+      narrow_rows<false, true>(p, lx0, lx1, ly0, ly1, id, st);
     else
-      rasterize_rows<false, false>(p, lx0, lx1, ly0, ly1, id, st);
+      narrow_rows<false, false>(p, lx0, lx1, ly0, ly1, id, st);
   }
 }
 

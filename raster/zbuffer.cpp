@@ -43,7 +43,7 @@ namespace {
 
 // The resolve's unit: 16 neighbouring pixels of a tile row (16 floats are one AVX-512 register).
 constexpr int kResolveBlock = 16;
-// A block with more winners than this resolves its remaining pixels one at a time.
+// A block with more runs of one winner than this is resolved one pixel at a time.
 constexpr int kMaxBlockPasses = 4;
 
 // One row's five hit arrays, from the block's first pixel.
@@ -71,6 +71,13 @@ inline float blend(float a, float b, std::uint32_t m) {
 }
 inline std::int32_t blend(std::int32_t a, std::int32_t b, std::uint32_t m) {
   return std::int32_t((std::uint32_t(a) & m) | (std::uint32_t(b) & ~m));
+}
+
+// The number of runs of equal winners in a block (at least as many as its winners).
+[[gnu::always_inline]] inline int runs_in(const std::int32_t* __restrict winner) {
+  unsigned m = 0;
+  for (int k = 1; k < kResolveBlock; ++k) m |= unsigned(winner[k] != winner[k - 1]) << k;
+  return 1 + std::popcount(m);
 }
 
 // resolve_hit's arithmetic for the block's pixels from image column x on, stored where the
@@ -157,25 +164,24 @@ template <bool kPerspective>
                                             RAYSTER_HIT_ROW(out));
         continue;
       }
-      std::int32_t w = first;
-      for (int pass = 0;; ++pass) {
+      if (runs_in(wb) > kMaxBlockPasses) {  // many small triangles: one pixel at a time
+        for (int k = 0; k < kResolveBlock; ++k) {
+          const std::int32_t wk = wb[k];
+          const Hit h =
+              wk < 0 ? Hit{} : resolve_hit(state.drawn[std::size_t(wk)], interp, t.x0 + i + k, y);
+          out.depth[k] = h.depth, out.object[k] = h.object, out.prim[k] = h.prim, out.b1[k] = h.b1,
+          out.b2[k] = h.b2;
+        }
+        continue;
+      }
+      // A pass per winner (at most kMaxBlockPasses: no more winners than runs).
+      for (std::int32_t w = first;;) {
         if (w < 0)
           background_block<false>(wb, RAYSTER_HIT_ROW(out));
         else
           resolve_block<false, kPerspective>(state.drawn[std::size_t(w)], t.x0 + i, y, wb, w,
                                              RAYSTER_HIT_ROW(out));
         if (pending == 0) break;
-        if (pass + 1 == kMaxBlockPasses) {
-          for (; pending != 0; pending &= pending - 1) {
-            const int k = std::countr_zero(pending);
-            const std::int32_t wk = wb[k];
-            const Hit h =
-                wk < 0 ? Hit{} : resolve_hit(state.drawn[std::size_t(wk)], interp, t.x0 + i + k, y);
-            out.depth[k] = h.depth, out.object[k] = h.object, out.prim[k] = h.prim,
-            out.b1[k] = h.b1, out.b2[k] = h.b2;
-          }
-          break;
-        }
         w = wb[std::countr_zero(pending)];
         pending &= ~lanes_won_by(wb, w);
       }
