@@ -285,3 +285,42 @@ TEST_CASE("the probe reports what the inner loop decided", "[raster]") {
       CHECK(p.covered == (pixels.count({x, y}) == 1));
     }
 }
+
+TEST_CASE("wide triangles with edges through pixel centres cover what the probe decides",
+          "[raster]") {
+  // rasterize_in_tile finds a wide triangle's span in each row from a guess per edge, checked
+  // with the fill rule; vertices on the half-pixel grid put edges exactly through centres (the
+  // ties, where a guess can be one column off) and give horizontal and vertical edges. Every
+  // pixel of the image must get the probe's verdict (plane_at_pixel, reference.cpp's loop).
+  const int width = 300, height = 200;  // across tile borders
+  std::uint32_t seed = 12345u;
+  const auto next = [&](int n) {  // a small deterministic generator (no platform dependence)
+    seed = seed * 1664525u + 1013904223u;
+    return int((seed >> 8) % std::uint32_t(n));
+  };
+  const auto grid = [&](int n) { return float(next(2 * n + 40) - 20) * 0.5f; };  // some outside
+  for (const FillRule rule : {FillRule::TopLeft, FillRule::Inclusive}) {
+    std::size_t ties = 0;
+    for (int i = 0; i < 120; ++i) {
+      vec2 a{grid(width), grid(height)}, b{grid(width), grid(height)}, c{grid(width), grid(height)};
+      if (i % 4 == 1) b.y = a.y;  // a horizontal edge
+      if (i % 4 == 2) c.x = a.x;  // a vertical edge
+      const WindowTriangle t = window_triangle(a, b, c, i);
+      const TriangleSetup s = setup_triangle(t, rule, Interpolation::Perspective, width, height);
+      Coverage coverage;
+      rasterize({t}, width, height, coverage, rule);
+      INFO("triangle " << i << ": " << a.x << "," << a.y << " " << b.x << "," << b.y << " " << c.x
+                       << "," << c.y);
+      std::size_t wrong = 0;
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+          const FragmentProbe p = probe_fragment(s, x, y);
+          const auto it = coverage.find({x, y});
+          wrong += p.covered != (it != coverage.end() && it->second == 1);
+          ties += p.in_bounds && (p.e[0] == 0.0 || p.e[1] == 0.0 || p.e[2] == 0.0);
+        }
+      CHECK(wrong == 0);
+    }
+    CHECK(ties > 1000);  // the ties were there to be decided
+  }
+}
