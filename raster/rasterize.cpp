@@ -1,7 +1,8 @@
 // Must equal raster/reference.cpp (tests/test_raster_reference.cpp); speed: docs/performance.md
 //
 // rasterize.cpp: stages 8 and 9 for one triangle within one tile, the pixels of reference.cpp's
-// loop (fragment_at, the depth test) visited 8 at a time.
+// loop (fragment_at, the depth test): a narrow triangle 8 pixels a row, a wide one by the exact
+// span of covered columns in each row.
 #include "raster/rasterize.h"
 
 #include <algorithm>
