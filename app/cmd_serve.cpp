@@ -7,6 +7,7 @@
 #include <OpenImageIO/strutil.h>
 #include <fmt/core.h>
 #include <httplib.h>
+#include <malloc.h>
 #include <pthread.h>
 #include <sys/socket.h>
 #include <tbb/task_group.h>
@@ -774,6 +775,14 @@ void run_serve(const ServeArgs& args) {
     throw InputError("", "--jobs", fmt::format("expected 1 .. 64, got {}", args.jobs));
   const std::vector<SceneEntry> scenes = collect_scenes(args.inputs, args.quiet);
   const json listing = scene_list(scenes);
+
+  // Request after request needs buffers of the same sizes: malloc keeps what was freed for the
+  // next one (one arena for all the connection threads, image-sized blocks from the heap, no
+  // trimming) instead of returning it and taking fresh, zeroed pages from the system again.
+  // Figures: docs/performance.md, "Viewer".
+  mallopt(M_ARENA_MAX, 1);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
 
   // SIGINT and SIGTERM are taken by one thread (sigwait), which stops the server; every
   // other thread, the server's included, has them blocked.
