@@ -216,6 +216,13 @@ template <bool kDepthTest, bool kCount>
   }
 }
 
+// What the triangle's pixels in the tile columns lx0..lx1 share.
+inline TriangleInTile in_tile(const PixelPlanes& p, const TileState& st, int lx0, int lx1,
+                              std::int32_t id) {
+  return {p.dedx[0],  p.dedx[1], p.dedx[2], p.dzdx, p.owns_ties[0], p.owns_ties[1], p.owns_ties[2],
+          st.tile.x0, lx0,       lx1,       id};
+}
+
 // reference.cpp's "for every pixel in A" over the rows ly0..ly1 and columns lx0..lx1 of the
 // tile (the triangle's box within it): the same edge values and z as plane_at_pixel.
 //
@@ -225,9 +232,7 @@ template <bool kDepthTest, bool kCount>
 template <bool kDepthTest, bool kCount>
 [[gnu::always_inline]] inline void narrow_rows(const PixelPlanes& p, int lx0, int lx1, int ly0,
                                                int ly1, std::int32_t id, TileState& st) {
-  const TriangleInTile s{
-      p.dedx[0],  p.dedx[1], p.dedx[2], p.dzdx, p.owns_ties[0], p.owns_ties[1], p.owns_ties[2],
-      st.tile.x0, lx0,       lx1,       id};
+  const TriangleInTile s = in_tile(p, st, lx0, lx1, id);
   const int ty0 = st.tile.y0;
   const int col0 = std::min(lx0, TileState::kSide - kPixelBlock);
   for (int ly = ly0; ly <= ly1; ++ly) {
@@ -243,9 +248,7 @@ template <bool kDepthTest, bool kCount>
 template <bool kDepthTest, bool kCount>
 [[gnu::always_inline]] inline void wide_rows(const PixelPlanes& p, int lx0, int lx1, int ly0,
                                              int ly1, std::int32_t id, TileState& st) {
-  const TriangleInTile s{
-      p.dedx[0],  p.dedx[1], p.dedx[2], p.dzdx, p.owns_ties[0], p.owns_ties[1], p.owns_ties[2],
-      st.tile.x0, lx0,       lx1,       id};
+  const TriangleInTile s = in_tile(p, st, lx0, lx1, id);
   const auto at = [](int ly, int lx) { return ly * TileState::kSide + lx; };
   const int ty0 = st.tile.y0;
   const SpanGuess g = span_guess(p, s.tile_x0, lx0, lx1);
