@@ -31,13 +31,17 @@ void stream_copy(void* dst, const void* src, std::size_t bytes) {
 }
 
 // The rows of tile `t` from `from` (`pitch` elements from one row to the next) to their places
-// in the image-wide array `to` (`width` elements a row).
+// in the image-wide array `to` (`width` elements a row); a row that `background_row` marks
+// comes from `background` (one row of the background's values) instead.
 template <class T>
-void store_rows(const T* from, std::size_t pitch, const Tile& t, T* to, int width) {
+void store_rows(const T* from, std::size_t pitch, const Tile& t, T* to, int width,
+                const std::uint8_t* background_row = nullptr, const T* background = nullptr) {
   const std::size_t w = std::size_t(t.width());
   for (int y = t.y0; y < t.y1; ++y) {
+    const std::size_t row = std::size_t(y - t.y0);
     stream_copy(to + std::size_t(y) * std::size_t(width) + std::size_t(t.x0),
-                from + std::size_t(y - t.y0) * pitch, w * sizeof(T));
+                background_row && background_row[row] ? background : from + row * pitch,
+                w * sizeof(T));
   }
 }
 
@@ -48,20 +52,6 @@ void fence_streaming_stores() {
 #else
 void fence_streaming_stores() {}
 #endif
-
-// The rows of colour (or N) of tile `t` to `to`, as store_rows, each from `from` or, where the
-// tile marks the row as background, from `background` (one row of the background's values).
-template <class T>
-void store_shaded_rows(const T* from, const T* background, const FramebufferTile& t, T* to,
-                       int width) {
-  const Tile& tile = t.tile;
-  const std::size_t w = std::size_t(tile.width());
-  for (int y = tile.y0; y < tile.y1; ++y) {
-    const std::size_t row = std::size_t(y - tile.y0);
-    stream_copy(to + std::size_t(y) * std::size_t(width) + std::size_t(tile.x0),
-                t.background_row[row] ? background : from + row * w, w * sizeof(T));
-  }
-}
 
 }  // namespace
 
@@ -82,9 +72,12 @@ void FramebufferTile::reset(const Tile& t, vec4 background) {
 
 void store_tile(const FramebufferTile& t, const HitBuffer& hits, Framebuffer& fb) {
   const Tile& tile = t.tile;
-  store_shaded_rows(t.color.data(), t.background_color.data(), t, fb.color.data(), fb.width);
+  const std::size_t w = std::size_t(tile.width());
+  const std::uint8_t* marked = t.background_row.data();
+  store_rows(t.color.data(), w, tile, fb.color.data(), fb.width, marked, t.background_color.data());
   if (!fb.has_aovs()) return fence_streaming_stores();
-  store_shaded_rows(t.normal.data(), t.background_normal.data(), t, fb.normal.data(), fb.width);
+  store_rows(t.normal.data(), w, tile, fb.normal.data(), fb.width, marked,
+             t.background_normal.data());
   // Z, objectID and primID: the hits' depth, object and prim.
   const std::size_t first = hits.index(tile.x0, tile.y0), pitch = std::size_t(hits.width);
   store_rows(hits.depth.data() + first, pitch, tile, fb.z.data(), fb.width);

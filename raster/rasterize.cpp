@@ -175,8 +175,8 @@ struct RowSpans {
   int ok[kRowBlock];                 // 0: a guess missed, lo and hi mean nothing
 };
 
-// The spans of rows y..y + kRowBlock - 1 within tile columns [lx0, lx1]: straight-line code
-// over the rows, which GCC vectorizes (rows past the triangle's are computed and ignored).
+// The spans of rows y..y + kRowBlock - 1 within tile columns [lx0, lx1], one row a lane:
+// straight-line code over the rows (rows past the triangle's are computed and ignored).
 [[gnu::always_inline]] inline void row_spans(const PixelPlanes& p, const SpanGuess& g,
                                              const TriangleInTile& s, int y, int lx0, int lx1,
                                              RowSpans& out) {

@@ -81,7 +81,7 @@ inline std::int32_t blend(std::int32_t a, std::int32_t b, std::uint32_t m) {
 }
 
 // resolve_hit's arithmetic for the block's pixels from image column x on, stored where the
-// winner is w (every lane when kAll): one loop of straight-line code, which GCC vectorizes.
+// winner is w (every lane when kAll): one loop of straight-line code, a pixel a lane.
 template <bool kAll, bool kPerspective>
 [[gnu::always_inline]] inline void resolve_block(const ResolveSetup& s, int x, int y,
                                                  const std::int32_t* __restrict winner,
@@ -100,9 +100,8 @@ template <bool kAll, bool kPerspective>
     const double scale = kPerspective ? rw : 1.0;
     const float u = float((p1.v0 + p1.dx * px + p1.dy * py) * scale);
     const float v = float((p2.v0 + p2.dx * px + p2.dy * py) * scale);
-    // Stored where it is the winner's, by a bit mask: with a select GCC moves the division
-    // under the stores' condition and then leaves the loop scalar (a division it may not run
-    // speculatively).
+    // Stored where it is the winner's, by a bit mask (docs/performance.md says why not a
+    // select).
     const std::uint32_t m = kAll ? ~0u : 0u - std::uint32_t(winner[k] == w);
     depth[k] = blend(float(rw), depth[k], m);
     object[k] = blend(obj, object[k], m);
